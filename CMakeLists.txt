@@ -17,14 +17,14 @@ target_compile_options(kingpin_warnings INTERFACE
   -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow -Wpedantic -Werror)
 
 add_subdirectory(firmware)
+add_subdirectory(hal)
 
 if(NOT KINGPIN_HOST AND CMAKE_SYSTEM_PROCESSOR STREQUAL "cortex-m3")
-  add_subdirectory(tests/target)  # bare-metal golden run and benchmark
+  add_subdirectory(tests/target)  # the mps2-an385 images: firmware, golden run, benchmark
 endif()
 
 if(KINGPIN_HOST)
   enable_testing()
-  add_subdirectory(hal)
   add_subdirectory(host)
   add_subdirectory(tests)
   if(KINGPIN_BENCHMARKS)

@@ -1,5 +1,7 @@
 #include "golden.hpp"
 
+#include "default_geometry.hpp"
+
 #include <stdint.h>
 
 #include "can/messages.hpp"
@@ -47,7 +49,7 @@ class Line {
   unsigned n_ = 0;
 };
 
-kingpin::CornerGeometry<F> fs_front() { return fs_front_geometry(); }
+kingpin::CornerGeometry<F> fs_front() { return default_corner::geometry(); }
 
 void math() {
   const int64_t samples[] = {1, 7, 1000, 16777216, 123456789, -98765432, 5000000000LL, -7696581394432LL};
@@ -95,9 +97,8 @@ class Bus : public kingpin::module::FrameSink, public kingpin::module::Clock {
 };
 
 void tables_and_module() {
-  const kingpin::tables::Domain d = {F::from_int(-60), F::from_int(60), F::from_int(-20),
-                                     F::from_int(20), true};
-  const kingpin::module::ConfigureResult r = kingpin::module::configure(fs_front(), d, g_tables);
+  const kingpin::module::ConfigureResult r =
+      kingpin::module::configure(fs_front(), default_corner::domain(), g_tables);
   Line() << "configure " << static_cast<int64_t>(r.status) << " id "
          << static_cast<int64_t>(kingpin::module::tables_id(g_tables));
   const int64_t points[][2] = {{0, 0}, {37, -13}, {-59, 19}, {60, 20}, {-75, 3}};

@@ -3,9 +3,6 @@
 // x86-64 and on a Cortex-M3 (under QEMU) must be identical to the byte.
 #pragma once
 
-#include "fixed/fixed.hpp"
-#include "kinematics/corner_geometry.hpp"
-
 namespace golden {
 
 // Supplied by each platform: write one line (without its newline).
@@ -13,8 +10,5 @@ void print_line(const char* text);
 
 // Runs everything and prints it; returns 0.
 int run();
-
-// examples/fs_front.toml in Q39.24, as the host converts it.
-kingpin::CornerGeometry<kingpin::fixed::Fixed> fs_front_geometry();
 
 }  // namespace golden

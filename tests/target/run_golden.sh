@@ -1,20 +1,19 @@
 #!/usr/bin/env bash
-# Runs the golden computations on x86-64 and on a Cortex-M3 under QEMU and
-# requires byte-identical output. Usage: run_golden.sh SOURCE_DIR GOLDEN_HOST
+# Runs the golden computations (fixed-point arithmetic, the solver, tables,
+# the module) on x86-64 and on a Cortex-M3 (QEMU's mps2-an385) and requires
+# byte-identical output. Usage: run_golden.sh SOURCE_DIR GOLDEN_HOST
 set -euo pipefail
 src=$1
 host_golden=$2
 cd "$src"
 cmake --preset cortex-m3 >/dev/null
 cmake --build --preset cortex-m3 >/dev/null
-elf=build/cortex-m3/tests/target/golden_cortex_m3.elf
+elf=build/cortex-m3/tests/target/golden_mps2.elf
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$host_golden" >"$work/x86_64.txt"
-# Semihosting output goes to a file chardev; QEMU's own notes to stderr.
-timeout 120 qemu-system-arm -M lm3s6965evb -cpu cortex-m3 -nographic -monitor none -serial none \
-  -chardev file,id=out,path="$work/cortex_m3.txt" \
-  -semihosting-config enable=on,target=native,chardev=out -kernel "$elf" 2>"$work/qemu.txt"
+timeout 120 qemu-system-arm -M mps2-an385 -nographic -monitor none -serial none \
+  -semihosting-config enable=on,target=native -kernel "$elf" >"$work/cortex_m3.txt" 2>"$work/qemu.txt"
 pass=0 fail=0
 lines=$(wc -l <"$work/x86_64.txt")
 if [ "$lines" -lt 50 ] || ! grep -q '^end$' "$work/x86_64.txt"; then

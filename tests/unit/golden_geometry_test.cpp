@@ -1,8 +1,11 @@
-// The golden run's built-in geometry (tests/target) is examples/fs_front.toml
-// as the host converts it, so the bit-identity check runs a real corner.
+// The target programs' built-in corner (tests/target/default_geometry) is
+// examples/fs_front.toml as the host converts it, geometry and table domain
+// alike, so the on-target runs use a real corner and the host can rebuild
+// the same tables from the file.
 #include "fixed_convert.hpp"
 #include "geometry_file.hpp"
-#include "target/golden.hpp"
+#include "host_tables.hpp"
+#include "target/default_geometry.hpp"
 
 #include "CppUTest/TestHarness.h"
 
@@ -17,18 +20,34 @@ void check_same(const kingpin::Vec3<kingpin::fixed::Fixed>& a,
   LONGLONGS_EQUAL(a.z.raw(), b.z.raw());
 }
 
+kingpin::host::GeometryFile default_file() {
+  return kingpin::host::load_geometry(std::string(KINGPIN_SOURCE_DIR "/") + default_corner::kPath);
+}
+
 }  // namespace
 
 TEST(GoldenGeometry, IsTheDefaultExampleInFixedPoint) {
-  const auto file = kingpin::host::to_fixed(
-      kingpin::host::load_geometry(KINGPIN_SOURCE_DIR "/examples/fs_front.toml").corner);
-  const auto golden = golden::fs_front_geometry();
-  for (int i = 0; i < kingpin::kHardpointCount; ++i) check_same(file.points[i], golden.points[i]);
-  check_same(file.spin_axis, golden.spin_axis);
-  check_same(file.rack_axis, golden.rack_axis);
-  check_same(file.damper.chassis, golden.damper.chassis);
-  check_same(file.damper.arm_point, golden.damper.arm_point);
-  LONGLONGS_EQUAL(file.wheel_radius.raw(), golden.wheel_radius.raw());
-  LONGLONGS_EQUAL(file.track.raw(), golden.track.raw());
-  CHECK(file.damper.arm == golden.damper.arm);
+  const auto file = kingpin::host::to_fixed(default_file().corner);
+  const auto built_in = default_corner::geometry();
+  for (int i = 0; i < kingpin::kHardpointCount; ++i) check_same(file.points[i], built_in.points[i]);
+  check_same(file.spin_axis, built_in.spin_axis);
+  check_same(file.rack_axis, built_in.rack_axis);
+  check_same(file.damper.chassis, built_in.damper.chassis);
+  check_same(file.damper.arm_point, built_in.damper.arm_point);
+  LONGLONGS_EQUAL(file.wheel_radius.raw(), built_in.wheel_radius.raw());
+  LONGLONGS_EQUAL(file.static_toe_deg.raw(), built_in.static_toe_deg.raw());
+  LONGLONGS_EQUAL(file.track.raw(), built_in.track.raw());
+  CHECK(file.has_track == built_in.has_track);
+  CHECK(file.has_damper == built_in.has_damper);
+  CHECK(file.damper.arm == built_in.damper.arm);
+}
+
+TEST(GoldenGeometry, HasTheDefaultExamplesTableDomain) {
+  const kingpin::tables::Domain file = kingpin::host::table_domain(default_file());
+  const kingpin::tables::Domain built_in = default_corner::domain();
+  LONGLONGS_EQUAL(file.travel_min.raw(), built_in.travel_min.raw());
+  LONGLONGS_EQUAL(file.travel_max.raw(), built_in.travel_max.raw());
+  LONGLONGS_EQUAL(file.rack_min.raw(), built_in.rack_min.raw());
+  LONGLONGS_EQUAL(file.rack_max.raw(), built_in.rack_max.raw());
+  CHECK(file.steered == built_in.steered);
 }

@@ -1,12 +1,11 @@
-// examples/fs_front.toml in Q39.24, as host::to_fixed() converts it: the
-// geometry of the golden run and the on-target benchmark.
-#include "golden.hpp"
+// examples/fs_front.toml in Q39.24, as host::to_fixed() converts it.
+#include "default_geometry.hpp"
 
-namespace golden {
+namespace default_corner {
 
 using F = kingpin::fixed::Fixed;
 
-kingpin::CornerGeometry<F> fs_front_geometry() {
+kingpin::CornerGeometry<F> geometry() {
   kingpin::CornerGeometry<F> g = {};
   g.points.upper_front = {F::from_raw(-5536481280), F::from_raw(4865392640), F::from_raw(1677721600)};
   g.points.upper_rear = {F::from_raw(-5536481280), F::from_raw(4697620480), F::from_raw(-2013265920)};
@@ -30,5 +29,8 @@ kingpin::CornerGeometry<F> fs_front_geometry() {
   return g;
 }
 
+kingpin::tables::Domain domain() {
+  return {F::from_int(-60), F::from_int(60), F::from_int(-20), F::from_int(20), true};
+}
 
-}  // namespace golden
+}  // namespace default_corner
