@@ -1,14 +1,16 @@
 // The mps2-an385 board as kingpin's bare-metal images use it under QEMU:
 // console and files through ARM semihosting (newlib's librdimon), a
-// processor-clock tick counter, and stack measurement. Images define
-// `int main()`; the reset handler calls it and exits with its status
-// through semihosting.
+// processor-clock tick counter, and stack measurement. Each image defines
+// kingpin::board::image_main(); the reset handler runs it and exits with its
+// status through semihosting (C++ forbids calling main() itself).
 #pragma once
 
 #include <stddef.h>
 #include <stdint.h>
 
 namespace kingpin::board {
+
+int image_main();  // defined by each image
 
 // The processor clock of the AN385 FPGA image. Under QEMU with
 // `-icount shift=0` one instruction takes one virtual nanosecond, so one

@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include "board.hpp"
+
 extern "C" {
 extern uint32_t __data_load, __data_start, __data_end, __bss_start, __bss_end, __stack_top;
 extern void (*__init_array_start[])();
@@ -16,15 +18,13 @@ void fault_handler();
 void systick_handler();  // instruction_clock.cpp
 }
 
-int main();
-
 extern "C" void reset_handler() {
   const uint32_t* src = &__data_load;
   for (uint32_t* dst = &__data_start; dst < &__data_end;) *dst++ = *src++;
   for (uint32_t* dst = &__bss_start; dst < &__bss_end;) *dst++ = 0;
   for (void (**init)() = __init_array_start; init < __init_array_end; ++init) (*init)();
   initialise_monitor_handles();
-  exit(main());
+  exit(kingpin::board::image_main());
 }
 
 extern "C" void fault_handler() {

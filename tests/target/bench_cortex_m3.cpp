@@ -54,7 +54,7 @@ uint64_t calibration_instructions_per_tick() {
 
 }  // namespace
 
-int main() {
+int kingpin::board::image_main() {
   board::start_ticks();
   report("instructions_per_tick", calibration_instructions_per_tick());
 

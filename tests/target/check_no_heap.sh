@@ -21,7 +21,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 pass=0 fail=0
 probe() {  # probe NAME BODY: links a main() with BODY; prints the linker's verdict
-  printf '#include <stdlib.h>\n#include <string.h>\n#include <unistd.h>\nvoid* volatile g_sink;\nint main() { %s write(1, "x", 1); return 0; }\n' "$2" >"$work/$1.cpp"
+  printf '#include <stdlib.h>\n#include <unistd.h>\nvoid* volatile g_sink;\nnamespace kingpin::board { int image_main() { %s write(1, "x", 1); return 0; } }\n' "$2" >"$work/$1.cpp"
   arm-none-eabi-g++ -mcpu=cortex-m3 -mthumb -Os -fno-exceptions -fno-rtti -c "$work/$1.cpp" -o "$work/$1.o"
   arm-none-eabi-g++ "${options[@]}" "$work/$1.o" $objects -o "$work/$1.elf" >"$work/$1.log" 2>&1
 }

@@ -9,4 +9,4 @@ void golden::print_line(const char* text) {
   kingpin::board::write_stdout("\n", 1);
 }
 
-int main() { return golden::run(); }
+int kingpin::board::image_main() { return golden::run(); }

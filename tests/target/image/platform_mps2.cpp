@@ -22,4 +22,4 @@ bool image::file_write(int file, const uint8_t* bytes, size_t length) {
 }
 bool image::file_close(int file) { return kingpin::board::file_close(file); }
 
-int main() { return image::run(); }
+int kingpin::board::image_main() { return image::run(); }
