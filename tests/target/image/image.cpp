@@ -90,16 +90,37 @@ bool write_tables() {
   return file_close(f) && ok;
 }
 
+// Prints and collects what the module sent since the last call; returns
+// how many, or -1 when more than fit (itself a failure: nothing sends that many).
 int drain(CanFrame (&sent)[kMaxSent]) {
   int n = 0;
   CanFrame f;
   while (g_bus.take_sent(f)) {
     (Line(out) << "tx ").frame(f);
-    if (n < kMaxSent) sent[n] = f;
-    ++n;
     ++g_tx;
+    if (n == kMaxSent) {
+      note("check failed: more frames sent at once than the bus holds");
+      return -1;
+    }
+    sent[n++] = f;
   }
   return n;
+}
+
+// One scripted frame over the bus into the module, and its checks.
+bool feed(uint32_t ms, const Scripted& s, CanFrame (&sent)[kMaxSent]) {
+  CanFrame f;
+  if (!g_bus.inject(s.frame) || !g_bus.receive(f)) {
+    note("check failed: the in-memory bus lost a frame");
+    return false;
+  }
+  (Line(out) << "rx ").frame(f);
+  ++g_rx;
+  g_module.on_frame(f);
+  const int n = drain(sent);
+  if (n < 0) return false;
+  g_checks.after_frame(ms, s, sent, n);
+  return true;
 }
 
 bool expect(const char* what, uint32_t got, uint32_t want) {
@@ -138,18 +159,12 @@ int run() {
     g_clock.set(uint64_t{ms} * 1000u);
     Scripted script[kMaxFramesPerMs];
     const int count = frames_at(ms, script);
-    for (int i = 0; i < count; ++i) {
-      if (!g_bus.inject(script[i].frame)) ok = false;
-      CanFrame f;
-      if (!g_bus.receive(f)) ok = false;
-      (Line(out) << "rx ").frame(f);
-      ++g_rx;
-      g_module.on_frame(f);
-      g_checks.after_frame(ms, script[i], sent, drain(sent));
-    }
+    for (int i = 0; i < count; ++i) ok = feed(ms, script[i], sent) && ok;
     if (ms % kTickMs == 0) {
       g_module.tick();
-      g_checks.after_tick(ms, sent, drain(sent));
+      const int n = drain(sent);
+      if (n < 0) ok = false;
+      else g_checks.after_tick(ms, sent, n);
     }
   }
   ok = counters_match() && ok;
