@@ -1,18 +1,27 @@
 #include "can/e2e.hpp"
 
 #include "can/crc8.hpp"
-#include "can/signal_codec.hpp"
 
 namespace kingpin::can {
 
 uint8_t e2e_crc(uint32_t id, const uint8_t (&data)[8]) {
-  const uint8_t bytes[9] = {static_cast<uint8_t>(id & 0xFFu), static_cast<uint8_t>((id >> 8) & 0xFFu),
-                            data[0], data[1], data[2], data[3], data[4], data[5], data[6]};
-  return crc8_sae_j1850(bytes, sizeof bytes);
+  // The ID's two little-endian bytes, then payload bytes 0..6, fed to the
+  // register directly rather than copied into a 9-byte buffer first.
+  uint8_t crc = kCrc8Init;
+  crc = crc8_update(crc, static_cast<uint8_t>(id & 0xFFu));
+  crc = crc8_update(crc, static_cast<uint8_t>((id >> 8) & 0xFFu));
+  for (int i = 0; i < kCrcByte; ++i) crc = crc8_update(crc, data[i]);
+  return static_cast<uint8_t>(crc ^ kCrc8XorOut);
 }
 
+// The counter is the low nibble of byte 6: a byte operation, not a call to
+// the generic bit-field codec.
+static_assert(kCounterStartBit == 48, "the alive counter is bits 0..3 of byte 6");
+constexpr int kCounterByte = kCounterStartBit / 8;
+
 void e2e_protect(CanFrame& frame, uint8_t counter) {
-  put_unsigned(frame.data, kCounterStartBit, 4, counter & 0x0Fu);
+  frame.data[kCounterByte] =
+      static_cast<uint8_t>((frame.data[kCounterByte] & 0xF0u) | (counter & 0x0Fu));
   frame.data[kCrcByte] = e2e_crc(frame.id, frame.data);
 }
 
@@ -21,7 +30,7 @@ bool e2e_crc_ok(const CanFrame& frame) {
 }
 
 uint8_t e2e_counter(const CanFrame& frame) {
-  return static_cast<uint8_t>(get_unsigned(frame.data, kCounterStartBit, 4));
+  return static_cast<uint8_t>(frame.data[kCounterByte] & 0x0Fu);
 }
 
 CounterCheck::Result CounterCheck::check(uint8_t counter) {

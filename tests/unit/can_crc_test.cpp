@@ -39,6 +39,17 @@ uint8_t long_division_crc(const uint8_t* bytes, size_t n) {
   return static_cast<uint8_t>(r ^ 0xFFu);
 }
 
+// The bit-by-bit shift register the table-driven CRC replaced: 8 steps of
+// shift and conditional xor per byte.
+uint8_t bitwise_crc(const uint8_t* bytes, size_t n) {
+  unsigned crc = 0xFFu;
+  for (size_t i = 0; i < n; ++i) {
+    crc ^= bytes[i];
+    for (int bit = 0; bit < 8; ++bit) crc = ((crc & 0x80u) != 0 ? (crc << 1) ^ 0x1Du : crc << 1) & 0xFFu;
+  }
+  return static_cast<uint8_t>(crc ^ 0xFFu);
+}
+
 CanFrame frame(uint32_t id, const uint8_t (&d)[8]) {
   CanFrame f = {id, 8, {d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7]}};
   return f;
@@ -103,6 +114,38 @@ TEST(CanCrc, MatchesIndependentReferences) {
     const uint8_t got = crc8_sae_j1850(b, len);
     LONGS_EQUAL(fake_bus::ref_crc8(b, len), got);
     if (len > 0) LONGS_EQUAL(long_division_crc(b, len), got);
+  }
+}
+
+// Every one- and two-byte message (each table entry, after each possible
+// register value) against the bit-by-bit register, and the one-byte ones
+// against long division too.
+TEST(CanCrc, TableMatchesBitwiseOnEveryOneAndTwoByteMessage) {
+  for (unsigned a = 0; a < 256; ++a) {
+    const uint8_t one[1] = {static_cast<uint8_t>(a)};
+    LONGS_EQUAL(bitwise_crc(one, 1), crc8_sae_j1850(one, 1));
+    LONGS_EQUAL(long_division_crc(one, 1), crc8_sae_j1850(one, 1));
+    for (unsigned b = 0; b < 256; ++b) {
+      const uint8_t two[2] = {static_cast<uint8_t>(a), static_cast<uint8_t>(b)};
+      if (bitwise_crc(two, 2) != crc8_sae_j1850(two, 2))
+        FAIL(("two bytes " + std::to_string(a) + " " + std::to_string(b)).c_str());
+    }
+  }
+}
+
+// Frame-sized inputs (the E2E CRC covers 9 bytes) against the bit-by-bit
+// register, and e2e_crc against it over the ID bytes and payload 0..6.
+TEST(CanCrc, NineByteInputsMatchBitwise) {
+  fixed_helpers::Rng rng(1850);
+  for (int n = 0; n < fixed_helpers::samples(20000, 2000); ++n) {
+    uint8_t b[9];
+    for (uint8_t& x : b) x = static_cast<uint8_t>(rng.next());
+    LONGS_EQUAL(bitwise_crc(b, 9), crc8_sae_j1850(b, 9));
+    const uint32_t id = static_cast<uint32_t>(b[0]) | (static_cast<uint32_t>(b[1] & 0x07u) << 8);
+    const uint8_t data[8] = {b[2], b[3], b[4], b[5], b[6], b[7], b[8], static_cast<uint8_t>(rng.next())};
+    const uint8_t nine[9] = {static_cast<uint8_t>(id & 0xFFu), static_cast<uint8_t>(id >> 8),
+                             b[2], b[3], b[4], b[5], b[6], b[7], b[8]};
+    LONGS_EQUAL(bitwise_crc(nine, 9), kingpin::can::e2e_crc(id, data));
   }
 }
 
