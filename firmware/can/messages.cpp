@@ -4,6 +4,7 @@
 
 #include "can/e2e.hpp"
 #include "can/signal_codec.hpp"
+#include "fixed/wide_int.hpp"
 
 namespace kingpin::can {
 
@@ -23,24 +24,92 @@ constexpr uint8_t count_of(const T (&)[N]) {
   return static_cast<uint8_t>(N);
 }
 
-int64_t clamp64(int64_t v, int64_t lo, int64_t hi) { return v < lo ? lo : (v > hi ? hi : v); }
-
-// round(n / d) for d > 0, ties away from zero.
-int64_t div_round(int64_t n, int64_t d) {
-  return n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d);
+constexpr int64_t clamp64(int64_t v, int64_t lo, int64_t hi) {
+  return v < lo ? lo : (v > hi ? hi : v);
 }
 
-CanFrame blank(uint32_t id) {
+constexpr uint64_t magnitude(int64_t v) {
+  return v < 0 ? uint64_t{0} - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
+}
+
+constexpr int64_t with_sign(uint64_t m, bool negative) {  // m < 2^63
+  const int64_t v = static_cast<int64_t>(m);
+  return negative ? -v : v;
+}
+
+// --- scaling ------------------------------------------------------------------
+
+// The raw range to_raw() may give: the signal's bits, less a reserved
+// not-available minimum.
+constexpr int64_t raw_max(const SignalSpec& s) {
+  return s.is_signed ? (int64_t{1} << (s.length - 1)) - 1 : (int64_t{1} << s.length) - 1;
+}
+constexpr int64_t raw_min(const SignalSpec& s) {
+  return (s.is_signed ? -(int64_t{1} << (s.length - 1)) : 0) + (s.min_reserved ? 1 : 0);
+}
+
+constexpr int64_t kHalfStep = int64_t{1} << (Fixed::kFractionBits - 1);  // 1/2 in Q24
+
+// Every value signal of the DBC has a factor 1/den: value / factor is
+// v * den / 2^24 exactly, so rounding it is a shift, not a 64-bit division
+// (a libgcc call of hundreds of instructions on a Cortex-M3).
+constexpr bool scales_by_shift(const SignalSpec& s) {
+  return s.factor_num == 1 && s.factor_den > 0 && s.factor_den <= (1 << 22);
+}
+
+// round(v * den / 2^24), ties away from zero, for |v| <= 2^40 and
+// den <= 2^22 (so |v| * den < 2^62).
+constexpr int64_t scale_by_shift(int64_t v, uint32_t den) {
+  const uint64_t half = static_cast<uint64_t>(kHalfStep);
+  return with_sign((magnitude(v) * den + half) >> Fixed::kFractionBits, v < 0);
+}
+
+// to_raw() of one signed signal known at compile time. Rounding is
+// monotonic, so saturating the raw to [lo, hi] is the same as first clamping
+// the value to the range that rounds into [lo, hi]; the clamp then also
+// bounds the product. For v > 0, round(v den / 2^24) <= hi exactly when
+// v den <= (2 hi + 1) 2^23 - 1; for v < 0 likewise with -lo. The
+// static_asserts check each bound against scale_by_shift itself.
+template <const SignalSpec& S>
+int32_t raw_of(Fixed value) {
+  static_assert(scales_by_shift(S) && S.is_signed, "a DBC value signal: signed, factor 1/den");
+  constexpr uint32_t den = static_cast<uint32_t>(S.factor_den);
+  constexpr int64_t lo = raw_min(S), hi = raw_max(S);
+  constexpr int64_t v_max = ((2 * hi + 1) * kHalfStep - 1) / den;
+  constexpr int64_t v_min = -(((-2 * lo + 1) * kHalfStep - 1) / den);
+  static_assert(scale_by_shift(v_max, den) == hi && scale_by_shift(v_max + 1, den) == hi + 1,
+                "v_max is the largest value that encodes as hi");
+  static_assert(scale_by_shift(v_min, den) == lo && scale_by_shift(v_min - 1, den) == lo - 1,
+                "v_min is the smallest value that encodes as lo");
+  return static_cast<int32_t>(scale_by_shift(clamp64(value.raw(), v_min, v_max), den));
+}
+
+// --- layout: a payload built in one 64-bit value, its fields at constant bits --
+
+template <const SignalSpec& S>
+constexpr uint64_t field(uint32_t raw) {
+  static_assert(S.start + S.length <= 64 && S.length <= 32, "the field lies in the payload");
+  constexpr uint64_t bits = field_bits(S.start, S.length);
+  return (uint64_t{raw} & bits) << S.start;
+}
+
+template <const SignalSpec& S>
+constexpr uint64_t flag(bool v) {
+  return field<S>(v ? 1u : 0u);
+}
+
+template <const SignalSpec& S>
+constexpr uint32_t field_of(uint64_t payload) {
+  static_assert(S.start + S.length <= 64 && S.length <= 32, "the field lies in the payload");
+  constexpr uint64_t bits = field_bits(S.start, S.length);
+  return static_cast<uint32_t>((payload >> S.start) & bits);
+}
+
+CanFrame protected_frame(uint32_t id, uint64_t payload, uint8_t counter) {
   CanFrame f = {id, 8, {0, 0, 0, 0, 0, 0, 0, 0}};
+  store_le64(f.data, payload);
+  e2e_protect(f, counter);
   return f;
-}
-
-void put(CanFrame& f, const SignalSpec& s, Fixed v) {
-  put_signed(f.data, s.start, s.length, to_raw(v, s));
-}
-
-void put_flag(CanFrame& f, const SignalSpec& s, bool v) {
-  put_unsigned(f.data, s.start, s.length, v ? 1u : 0u);
 }
 
 }  // namespace
@@ -56,68 +125,100 @@ const int kMessageCount = count_of(kMessages);
 const char* const kCornerNames[kCorners] = {"FL", "FR", "RL", "RR"};
 
 int32_t to_raw(Fixed value, const SignalSpec& s) {
-  // Bound first so the scaled product cannot overflow: |raw| < 2^40 is
-  // already far outside every 16-bit signal.
-  const int64_t v = clamp64(value.raw(), -(int64_t{1} << 40), int64_t{1} << 40);
-  const int64_t raw = div_round(v * s.factor_den, int64_t{s.factor_num} << Fixed::kFractionBits);
-  const int64_t hi = s.is_signed ? (int64_t{1} << (s.length - 1)) - 1 : (int64_t{1} << s.length) - 1;
-  const int64_t lo = (s.is_signed ? -(int64_t{1} << (s.length - 1)) : 0) + (s.min_reserved ? 1 : 0);
+  // |value| / factor = |v| den / (num 2^24), rounded half up, exactly in 128
+  // bits for any value and factor: a shift when num is 1 (every DBC signal),
+  // else a long division. The typed encoders use raw_of() instead.
+  using fixed::U128;
+  const bool negative = value.raw() < 0;
+  const U128 n = fixed::mul_wide(magnitude(value.raw()), static_cast<uint64_t>(s.factor_den));
+  uint64_t q = 0;
+  bool huge = false;  // the quotient needs more than 64 bits
+  if (s.factor_num == 1) {
+    const U128 r = fixed::shift_right(fixed::add(n, static_cast<uint64_t>(kHalfStep)),
+                                      Fixed::kFractionBits);
+    q = r.lo;
+    huge = r.hi != 0;
+  } else {
+    const uint64_t d = static_cast<uint64_t>(s.factor_num) << Fixed::kFractionBits;  // even
+    uint64_t rem = 0;
+    q = fixed::div_wide(fixed::add(n, d / 2), d, rem, huge);
+  }
+  // Saturate: [raw_min, raw_max] is within +-2^32.
+  const int64_t lo = raw_min(s), hi = raw_max(s);
+  const uint64_t limit = negative ? (lo < 0 ? magnitude(lo) : 0) : static_cast<uint64_t>(hi);
+  const int64_t raw = with_sign(huge || q > limit ? limit : q, negative);
   return static_cast<int32_t>(clamp64(raw, lo, hi));
 }
 
 Fixed from_raw(int32_t raw, const SignalSpec& s) {
-  return Fixed::from_raw(
-      div_round(int64_t{raw} * s.factor_num * Fixed::kOne, s.factor_den));
+  const uint64_t m = magnitude(raw);
+  if (s.factor_num > 0 && s.factor_num < 256 && s.factor_den > 0 && s.factor_den < (1 << 15) &&
+      m <= (uint64_t{1} << 16)) {
+    // Every raw of a 16-bit signal: m * num * 2^24 / den split as
+    // m * A + m * B / den with num * 2^24 = A * den + B (0 <= B < den), so
+    // round(m * num * 2^24 / den) = m * A + round(m * B / den) exactly, and
+    // both divisions are 32-bit (one instruction each on a Cortex-M3)
+    // instead of a libgcc 64-bit division. m * B < 2^31: 2 m B + den fits.
+    const uint32_t num = static_cast<uint32_t>(s.factor_num) << Fixed::kFractionBits;
+    const uint32_t den = static_cast<uint32_t>(s.factor_den);
+    const uint32_t a = num / den, b = num % den;
+    const uint32_t m32 = static_cast<uint32_t>(m);
+    const uint32_t rounded = (2u * (m32 * b) + den) / (2u * den);  // ties away from zero
+    return Fixed::from_raw(with_sign(uint64_t{m32} * a + rounded, raw < 0));
+  }
+  // Any other factor or raw, exactly in 128 bits: round(m num 2^24 / den) =
+  // floor((2 m num 2^24 + den) / (2 den)); m num < 2^62. Saturated like
+  // Fixed when it does not fit.
+  using fixed::U128;
+  const uint64_t den2 = 2 * static_cast<uint64_t>(s.factor_den);
+  const U128 n = fixed::shift_left(m * static_cast<uint64_t>(s.factor_num), Fixed::kFractionBits + 1);
+  uint64_t rem = 0;
+  bool huge = false;
+  const uint64_t q = fixed::div_wide(fixed::add(n, den2 / 2), den2, rem, huge);
+  const uint64_t limit = static_cast<uint64_t>(Fixed::kMaxRaw);
+  return Fixed::from_raw(with_sign(huge || q > limit ? limit : q, raw < 0));
 }
 
+// RideHeight_xx and RackPosition share one layout.
+static_assert(kTravel.start == kRack.start && kTravel.length == kRack.length &&
+                  kTravel.is_signed && kRack.is_signed,
+              "Travel and Rack are read alike");
+
 SensorReading decode_sensor(const CanFrame& f) {
-  return {get_signed(f.data, kTravel.start, kTravel.length),
-          static_cast<uint8_t>(get_unsigned(f.data, kSensorStatus.start, kSensorStatus.length)),
-          e2e_counter(f)};
+  const uint64_t p = load_le64(f.data);
+  return {sign_extend(field_of<kTravel>(p), kTravel.length),
+          static_cast<uint8_t>(field_of<kSensorStatus>(p)),
+          static_cast<uint8_t>(field_of<kCounter>(p))};
 }
 
 CanFrame encode_sensor(uint32_t id, int32_t raw, uint8_t status, uint8_t counter) {
-  CanFrame f = blank(id);
-  put_signed(f.data, kTravel.start, kTravel.length,
-             static_cast<int32_t>(clamp64(raw, INT16_MIN, INT16_MAX)));
-  put_unsigned(f.data, kSensorStatus.start, kSensorStatus.length, status);
-  e2e_protect(f, counter);
-  return f;
+  const uint32_t value = static_cast<uint32_t>(clamp64(raw, INT16_MIN, INT16_MAX));
+  return protected_frame(id, field<kTravel>(value) | field<kSensorStatus>(status), counter);
 }
 
 CanFrame encode_alignment(Corner c, const AlignmentOut& m, uint8_t counter) {
-  CanFrame f = blank(kAlignmentId + static_cast<uint32_t>(c));
-  put(f, kCamber, m.camber_deg);
-  put(f, kToe, m.toe_deg);
-  put(f, kCaster, m.caster_deg);
-  put_flag(f, kValid, m.valid);
-  put_flag(f, kSensorFault, m.sensor_fault);
-  put_flag(f, kClamped, m.clamped);
-  put_flag(f, kRackStale, m.rack_stale);
-  e2e_protect(f, counter);
-  return f;
+  const uint64_t p = field<kCamber>(static_cast<uint32_t>(raw_of<kCamber>(m.camber_deg))) |
+                     field<kToe>(static_cast<uint32_t>(raw_of<kToe>(m.toe_deg))) |
+                     field<kCaster>(static_cast<uint32_t>(raw_of<kCaster>(m.caster_deg))) |
+                     flag<kValid>(m.valid) | flag<kSensorFault>(m.sensor_fault) |
+                     flag<kClamped>(m.clamped) | flag<kRackStale>(m.rack_stale);
+  return protected_frame(kAlignmentId + static_cast<uint32_t>(c), p, counter);
 }
 
 CanFrame encode_steering_axis(Corner c, const SteeringAxisOut& m, uint8_t counter) {
-  CanFrame f = blank(kSteeringAxisId + static_cast<uint32_t>(c));
-  put(f, kKpi, m.kpi_deg);
-  put(f, kScrub, m.scrub_mm);
-  put(f, kTrail, m.trail_mm);
-  put_flag(f, kValid, m.valid);
-  e2e_protect(f, counter);
-  return f;
+  const uint64_t p = field<kKpi>(static_cast<uint32_t>(raw_of<kKpi>(m.kpi_deg))) |
+                     field<kScrub>(static_cast<uint32_t>(raw_of<kScrub>(m.scrub_mm))) |
+                     field<kTrail>(static_cast<uint32_t>(raw_of<kTrail>(m.trail_mm))) |
+                     flag<kValid>(m.valid);
+  return protected_frame(kSteeringAxisId + static_cast<uint32_t>(c), p, counter);
 }
 
 CanFrame encode_module_status(const ModuleStatusOut& m, uint8_t counter) {
-  CanFrame f = blank(kModuleStatusId);
-  put_unsigned(f.data, kCrcErrors.start, kCrcErrors.length, m.crc_errors);
-  put_unsigned(f.data, kCounterErrors.start, kCounterErrors.length, m.counter_errors);
-  put_unsigned(f.data, kTimeouts.start, kTimeouts.length, m.timeouts);
-  put_unsigned(f.data, kDropped.start, kDropped.length, m.dropped);
-  put_unsigned(f.data, kGeometryId.start, kGeometryId.length, m.geometry_id);
-  put_unsigned(f.data, kState.start, kState.length, static_cast<uint32_t>(m.state));
-  e2e_protect(f, counter);
-  return f;
+  const uint64_t p = field<kCrcErrors>(m.crc_errors) | field<kCounterErrors>(m.counter_errors) |
+                     field<kTimeouts>(m.timeouts) | field<kDropped>(m.dropped) |
+                     field<kGeometryId>(m.geometry_id) |
+                     field<kState>(static_cast<uint32_t>(m.state));
+  return protected_frame(kModuleStatusId, p, counter);
 }
 
 }  // namespace kingpin::can

@@ -53,11 +53,13 @@ extern const char* const kCornerNames[kCorners];  // "FL", "FR", "RL", "RR"
 
 // --- physical scaling ----------------------------------------------------------
 
-// raw = round(value / factor), saturated to the signal's range (above a
-// reserved not-available minimum).
+// raw = round(value / factor), ties away from zero, saturated to the
+// signal's range (above a reserved not-available minimum).
 int32_t to_raw(Fixed value, const SignalSpec& s);
-// value = raw * factor, to the nearest Q39.24.
+// value = raw * factor, to the nearest Q39.24 (saturated like Fixed).
 Fixed from_raw(int32_t raw, const SignalSpec& s);
+// Both are exact for every input and every factor (factor_num and
+// factor_den > 0); for the DBC's factors without a 64-bit division.
 
 // --- typed messages -------------------------------------------------------------
 

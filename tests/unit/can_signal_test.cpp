@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include <string>
+#include <vector>
 
 #include "can/messages.hpp"
 #include "can/signal_codec.hpp"
@@ -146,6 +147,54 @@ int64_t round_div(fixed_helpers::Int128 num, fixed_helpers::Int128 den) {
 int32_t to_raw(double v, const SignalSpec& s) { return kingpin::can::to_raw(to_fixed(v), s); }
 
 CanFrame blank(uint32_t id) { return CanFrame{id, 8, {0, 0, 0, 0, 0, 0, 0, 0}}; }
+
+// The bit-by-bit codec the word-based one replaced, as it was: a length over
+// 32 reads and writes 32 bits, and bits past 63 are not there.
+uint32_t bitwise_get(const uint8_t (&data)[8], int start, int length) {
+  uint32_t v = 0;
+  for (int i = 0; i < length && i < 32; ++i) {
+    const int bit = start + i;
+    if (bit >= 64) break;
+    v |= static_cast<uint32_t>((data[bit / 8] >> (bit % 8)) & 1u) << i;
+  }
+  return v;
+}
+
+int32_t bitwise_get_signed(const uint8_t (&data)[8], int start, int length) {
+  const uint32_t v = bitwise_get(data, start, length);
+  if (length >= 32) return static_cast<int32_t>(v);
+  const uint32_t sign = uint32_t{1} << (length - 1);
+  return static_cast<int32_t>(static_cast<int64_t>(v ^ sign) - static_cast<int64_t>(sign));
+}
+
+void bitwise_put(uint8_t (&data)[8], int start, int length, uint32_t raw) {
+  for (int i = 0; i < length && i < 32; ++i) {
+    const int bit = start + i;
+    if (bit >= 64) break;
+    const uint8_t mask = static_cast<uint8_t>(1u << (bit % 8));
+    data[bit / 8] = static_cast<uint8_t>(((raw >> i) & 1u) != 0 ? data[bit / 8] | mask
+                                                                 : data[bit / 8] & ~mask);
+  }
+}
+
+// to_raw's contract computed exactly: round(v / factor), ties away from
+// zero, saturated to [lowest encodable, raw_max].
+int64_t exact_raw(int64_t v, const SignalSpec& s, int64_t lowest) {
+  fixed_helpers::Int128 q = round_div(static_cast<fixed_helpers::Int128>(v) * s.factor_den,
+                                      static_cast<fixed_helpers::Int128>(s.factor_num) * Fixed::kOne);
+  if (q > raw_max(s)) q = raw_max(s);
+  if (q < lowest) q = lowest;
+  return static_cast<int64_t>(q);
+}
+
+// Values of a signal at and around the tie between raw k and k + 1 (the Q24
+// values nearest (k + 1/2) x factor), for k near 0 and near both ends.
+void tie_values(const SignalSpec& s, int64_t k, int64_t (&out)[5]) {
+  const fixed_helpers::Int128 num = static_cast<fixed_helpers::Int128>(2 * k + 1) * s.factor_num *
+                                    (Fixed::kOne / 2);
+  const fixed_helpers::Int128 t = num >= 0 ? num / s.factor_den : -((-num) / s.factor_den);
+  for (int d = -2; d <= 2; ++d) out[d + 2] = static_cast<int64_t>(t) + d;
+}
 
 }  // namespace
 
@@ -347,6 +396,35 @@ TEST(CanSignalCodec, PutUnsignedKeepsOnlyTheSignalsBits) {
   LONGS_EQUAL(0x00, d[5]);
 }
 
+// The generic codec (any start and length) against the bit-by-bit codec it
+// replaced, for every start bit and lengths beyond the payload's end and
+// beyond 32 bits.
+TEST(CanSignalCodec, EveryStartAndLengthMatchesTheBitwiseCodec) {
+  fixed_helpers::Rng rng(64);
+  const int reps = fixed_helpers::samples(20, 4);
+  for (int start = 0; start < 64; ++start)
+    for (int length = 1; length <= 40; ++length)
+      for (int n = 0; n < reps; ++n) {
+        uint8_t pattern[8];
+        for (uint8_t& b : pattern) b = static_cast<uint8_t>(n == 0 ? 0xFF : n == 1 ? 0x00 : rng.next());
+        const uint32_t raw = n == 2 ? 0xFFFFFFFFu : static_cast<uint32_t>(rng.next());
+        const std::string what = std::to_string(start) + "|" + std::to_string(length);
+        LONGS_EQUAL_TEXT(bitwise_get(pattern, start, length),
+                         kingpin::can::get_unsigned(pattern, start, length), what.c_str());
+        LONGS_EQUAL_TEXT(bitwise_get_signed(pattern, start, length),
+                         kingpin::can::get_signed(pattern, start, length), what.c_str());
+        uint8_t got[8], want[8];
+        memcpy(got, pattern, 8);
+        memcpy(want, pattern, 8);
+        kingpin::can::put_unsigned(got, start, length, raw);
+        bitwise_put(want, start, length, raw);
+        MEMCMP_EQUAL_TEXT(want, got, 8, what.c_str());
+        memcpy(got, pattern, 8);
+        kingpin::can::put_signed(got, start, length, static_cast<int32_t>(raw));
+        MEMCMP_EQUAL_TEXT(want, got, 8, what.c_str());
+      }
+}
+
 TEST_GROUP(CanScaling){};
 
 TEST(CanScaling, FromRawIsRawTimesFactorToNearestAndRoundTrips) {
@@ -393,6 +471,71 @@ TEST(CanScaling, ToRawRoundsToNearestAndSaturates) {
       }
     }
   }
+}
+
+// Every raw of every signal: the values around each rounding tie (where a
+// shift-based rounding would go wrong first) against the exact contract.
+TEST(CanScaling, ToRawAtEveryTie) {
+  const int64_t step = fixed_helpers::kSanitized ? 13 : 1;
+  for (int i = 0; i < kingpin::can::kMessageCount; ++i) {
+    const MessageSpec& m = kingpin::can::kMessages[i];
+    for (int k = 0; k < m.signal_count; ++k) {
+      const SignalSpec& s = m.signals[k];
+      const int64_t lowest = encodable_min(m, s);
+      for (int64_t raw = raw_min(s) - 2; raw <= raw_max(s) + 1; raw += step) {
+        int64_t values[5];
+        tie_values(s, raw, values);
+        for (int64_t v : values)
+          if (kingpin::can::to_raw(Fixed::from_raw(v), s) != exact_raw(v, s, lowest))
+            FAIL((where(m, s) + " to_raw at raw Q24 " + std::to_string(v)).c_str());
+      }
+    }
+  }
+}
+
+// Scalings the DBC does not use (yet): factors that take to_raw's division
+// path (numerator not 1, or a large denominator) and from_raw's 64-bit path
+// (large numerator or denominator, raws beyond 16 bits) agree with the exact
+// contract as well as the fast paths do.
+TEST(CanScaling, OtherFactorsAgreeWithExactRounding) {
+  const int32_t nums[] = {1, 2, 3, 7, 255, 256, 1000};
+  const int32_t dens[] = {1, 2, 3, 7, 100, 500, 1000, 32767, 32768, 65535, 1 << 22, (1 << 22) + 1};
+  fixed_helpers::Rng rng(99);
+  for (int32_t num : nums)
+    for (int32_t den : dens) {
+      const SignalSpec s = {"S", 0, 16, true, num, den, "", false};
+      const std::string what = std::to_string(num) + "/" + std::to_string(den);
+      for (int n = 0; n < fixed_helpers::samples(3000, 300); ++n) {
+        int64_t raw = 0;
+        switch (n) {
+          case 0: raw = INT32_MIN; break;
+          case 1: raw = INT32_MAX; break;
+          case 2: raw = 65536; break;
+          case 3: raw = -65536; break;
+          case 4: raw = 65537; break;
+          case 5: raw = -65537; break;
+          default:
+            raw = n % 3 == 0 ? static_cast<int64_t>(static_cast<int32_t>(rng.next()))
+                             : static_cast<int64_t>(rng.next() % 140001u) - 70000;
+        }
+        // Exact, then saturated as Fixed saturates (|raw| <= kMaxRaw).
+        const fixed_helpers::Int128 x = static_cast<fixed_helpers::Int128>(raw) * num * Fixed::kOne;
+        const fixed_helpers::Int128 ax = x < 0 ? -x : x;
+        const fixed_helpers::Int128 q = (2 * ax + den) / (2 * static_cast<fixed_helpers::Int128>(den));
+        const fixed_helpers::Int128 qs = q > Fixed::kMaxRaw ? Fixed::kMaxRaw : q;
+        const int64_t want = static_cast<int64_t>(x < 0 ? -qs : qs);
+        LONGS_EQUAL_TEXT(want, kingpin::can::from_raw(static_cast<int32_t>(raw), s).raw(), what.c_str());
+        // to_raw at random values and at the ties around a random raw.
+        const int64_t v = static_cast<int64_t>(rng.next() % (uint64_t{1} << 42)) - (int64_t{1} << 41);
+        LONGS_EQUAL_TEXT(exact_raw(v, s, raw_min(s)), kingpin::can::to_raw(Fixed::from_raw(v), s),
+                         what.c_str());
+        int64_t ties[5];
+        tie_values(s, static_cast<int64_t>(rng.next() % 65536u) - 32768, ties);
+        for (int64_t t : ties)
+          LONGS_EQUAL_TEXT(exact_raw(t, s, raw_min(s)), kingpin::can::to_raw(Fixed::from_raw(t), s),
+                           what.c_str());
+      }
+    }
 }
 
 TEST(CanScaling, RoundingByHand) {
@@ -562,6 +705,81 @@ TEST(CanMessages, EncodeDecodeSensorRoundTrip) {
     LONGS_EQUAL(raw, r.raw);
     LONGS_EQUAL(status, r.status);
     LONGS_EQUAL(counter, r.counter);
+  }
+}
+
+// The typed encoders (each signal's layout and scaling fixed at compile
+// time) against the reference codec and the exact scaling contract, at
+// random values and around every value signal's saturation edges.
+TEST(CanMessages, EncodersMatchTheReferenceCodec) {
+  namespace sg = kingpin::can::signal;
+  fixed_helpers::Rng rng(220);
+  const SignalSpec* value_signals[] = {&sg::kCamber, &sg::kToe, &sg::kCaster,
+                                       &sg::kKpi,    &sg::kScrub, &sg::kTrail};
+  // Candidate values: random Q24 values up to ~4x each range, extremes, and
+  // the ties around the lowest and highest raw of each value signal.
+  std::vector<int64_t> values = {0, 1, -1, Fixed::kMaxRaw, Fixed::kMinRaw};
+  for (const SignalSpec* s : value_signals)
+    for (int64_t k : {raw_min(*s) - 1, raw_min(*s), raw_max(*s) - 1, raw_max(*s), int64_t{0}, int64_t{-1}}) {
+      int64_t t[5];
+      tie_values(*s, k, t);
+      values.insert(values.end(), t, t + 5);
+    }
+  auto pick = [&]() -> int64_t {
+    const uint64_t r = rng.next();
+    if (r % 3 == 0) return values[rng.next() % values.size()];
+    return static_cast<int64_t>(rng.next() % (uint64_t{1} << 40)) - (int64_t{1} << 39);
+  };
+  for (int n = 0; n < fixed_helpers::samples(20000, 2000); ++n) {
+    const auto c = static_cast<kingpin::can::Corner>(rng.next() % 4u);
+    const uint8_t counter = static_cast<uint8_t>(rng.next());
+    const kingpin::can::AlignmentOut a = {Fixed::from_raw(pick()), Fixed::from_raw(pick()),
+                                          Fixed::from_raw(pick()), rng.next() % 2 == 0,
+                                          rng.next() % 2 == 0,     rng.next() % 2 == 0,
+                                          rng.next() % 2 == 0};
+    CanFrame want = blank(0x220 + static_cast<uint32_t>(c));
+    fake_bus::ref_put(want.data, 0, 16, static_cast<uint32_t>(exact_raw(a.camber_deg.raw(), sg::kCamber, -32768)));
+    fake_bus::ref_put(want.data, 16, 16, static_cast<uint32_t>(exact_raw(a.toe_deg.raw(), sg::kToe, -32768)));
+    fake_bus::ref_put(want.data, 32, 16, static_cast<uint32_t>(exact_raw(a.caster_deg.raw(), sg::kCaster, -32768)));
+    fake_bus::ref_put(want.data, 48, 4, counter & 0x0Fu);
+    fake_bus::ref_put(want.data, 52, 1, a.valid ? 1u : 0u);
+    fake_bus::ref_put(want.data, 53, 1, a.sensor_fault ? 1u : 0u);
+    fake_bus::ref_put(want.data, 54, 1, a.clamped ? 1u : 0u);
+    fake_bus::ref_put(want.data, 55, 1, a.rack_stale ? 1u : 0u);
+    want.data[7] = fake_bus::ref_e2e_crc(want.id, want.data);
+    const CanFrame got = kingpin::can::encode_alignment(c, a, counter);
+    LONGS_EQUAL(want.id, got.id);
+    LONGS_EQUAL(8, got.dlc);
+    MEMCMP_EQUAL(want.data, got.data, 8);
+
+    const kingpin::can::SteeringAxisOut sa = {Fixed::from_raw(pick()), Fixed::from_raw(pick()),
+                                              Fixed::from_raw(pick()), rng.next() % 2 == 0};
+    CanFrame want_s = blank(0x230 + static_cast<uint32_t>(c));
+    fake_bus::ref_put(want_s.data, 0, 16, static_cast<uint32_t>(exact_raw(sa.kpi_deg.raw(), sg::kKpi, -32768)));
+    fake_bus::ref_put(want_s.data, 16, 16, static_cast<uint32_t>(exact_raw(sa.scrub_mm.raw(), sg::kScrub, -32768)));
+    fake_bus::ref_put(want_s.data, 32, 16, static_cast<uint32_t>(exact_raw(sa.trail_mm.raw(), sg::kTrail, -32768)));
+    fake_bus::ref_put(want_s.data, 48, 4, counter & 0x0Fu);
+    fake_bus::ref_put(want_s.data, 52, 1, sa.valid ? 1u : 0u);
+    want_s.data[7] = fake_bus::ref_e2e_crc(want_s.id, want_s.data);
+    const CanFrame got_s = kingpin::can::encode_steering_axis(c, sa, counter);
+    LONGS_EQUAL(want_s.id, got_s.id);
+    LONGS_EQUAL(8, got_s.dlc);
+    MEMCMP_EQUAL(want_s.data, got_s.data, 8);
+
+    const kingpin::can::ModuleStatusOut st = {
+        static_cast<uint8_t>(rng.next()), static_cast<uint8_t>(rng.next()),
+        static_cast<uint8_t>(rng.next()), static_cast<uint8_t>(rng.next()),
+        static_cast<uint16_t>(rng.next()), static_cast<kingpin::can::ModuleState>(rng.next() % 4u)};
+    CanFrame want_m = blank(0x2F0);
+    fake_bus::ref_put(want_m.data, 0, 8, st.crc_errors);
+    fake_bus::ref_put(want_m.data, 8, 8, st.counter_errors);
+    fake_bus::ref_put(want_m.data, 16, 8, st.timeouts);
+    fake_bus::ref_put(want_m.data, 24, 8, st.dropped);
+    fake_bus::ref_put(want_m.data, 32, 16, st.geometry_id);
+    fake_bus::ref_put(want_m.data, 48, 4, counter & 0x0Fu);
+    fake_bus::ref_put(want_m.data, 52, 4, static_cast<uint32_t>(st.state));
+    want_m.data[7] = fake_bus::ref_e2e_crc(want_m.id, want_m.data);
+    MEMCMP_EQUAL(want_m.data, kingpin::can::encode_module_status(st, counter).data, 8);
   }
 }
 
