@@ -3,40 +3,113 @@
 namespace kingpin::tables {
 namespace {
 
-constexpr int64_t kOne = Fixed::kOne;
+// Internal fixed-point formats of estimate(). Every product is 32 x 32 ->
+// 64 bits (one SMULL/SMLAL on a Cortex-M3), never a 128-bit Fixed product:
+//   cell fraction f, 1 - f      Q30 in uint32   [0, 1]
+//   Catmull-Rom weights         Q30 in int32    [-2/27, 1]
+//   4 x 4 kernel (products)     Q30 in int32    [-2/27, 1]
+//   table values                Q16 in int32    (CornerTables::values, |v| <= 2^31)
+//   sum of value x kernel       Q46 in int64    |sum| <= 2^31 x 1.5625 x 2^30 < 2^62
+// (1.5625 = 1.25^2: the four weights of one axis sum in magnitude to
+// 1 + f(1 - f) <= 1.25, so any table build_tables accepts cannot overflow.)
+constexpr int kWeightBits = 30;
+constexpr uint32_t kWeightOne = uint32_t{1} << kWeightBits;
+constexpr int kSumBits = kWeightBits + kValueFractionBits;  // Q46
+// Cell position (x - min) * inv_step: Q24 x Q24 = Q48.
+constexpr int kPositionBits = 2 * Fixed::kFractionBits;
 
-// Catmull-Rom weights for fraction f in [0, 1] (Q24), nodes -1, 0, 1, 2:
-//   w-1 = (-f^3 + 2f^2 - f)/2   w0 = (3f^3 - 5f^2 + 2)/2
-//   w1  = (-3f^3 + 4f^2 + f)/2  w2 = (f^3 - f^2)/2
-// Exact for cubics along a line; the four weights sum to one.
+// floor(v / 2^s), 0 < s < 63, for every int64 v: v + 2^63 shifted as an
+// unsigned value, so no implementation-defined shift of a negative number.
+constexpr int64_t floor_shift(int64_t v, int s) {
+  const uint64_t biased = static_cast<uint64_t>(v) + (uint64_t{1} << 63);
+  return static_cast<int64_t>(biased >> s) - (int64_t{1} << (63 - s));
+}
+
+// round(v / 2^s), ties away from zero (as Fixed rounds), |v| < 2^62:
+// floor((v + half) / 2^s) for v >= 0, floor((v + half - 1) / 2^s) below.
+constexpr int64_t round_shift(int64_t v, int s) {
+  return floor_shift(v + (int64_t{1} << (s - 1)) - (v < 0 ? 1 : 0), s);
+}
+
+// Catmull-Rom weights of nodes -1, 0, 1, 2 for fraction f (Q30), g = 1 - f:
+//   w-1 = -f g^2 / 2          w2 = -f^2 g / 2
+//   w0  = g - 2 w-1 + w2      w1 = f + w-1 - 2 w2
+// w0 and w1 are the usual (3f^3 - 5f^2 + 2)/2 and (-3f^3 + 4f^2 + f)/2,
+// written so that whatever w-1 and w2 round to, the four weights sum to
+// exactly one and reproduce a straight line exactly. Three products.
 struct Weights {
-  int64_t w[4];  // Q24
+  int32_t w[4];  // Q30
 };
 
-Weights catmull_rom(Fixed f) {
-  const Fixed f2 = f * f;
-  const Fixed f3 = f2 * f;
-  const Fixed two = Fixed::from_int(2), three = Fixed::from_int(3);
-  const Fixed four = Fixed::from_int(4), five = Fixed::from_int(5);
-  const Fixed half = Fixed::from_ratio(1, 2);
-  Weights out = {{((f2 * two - f3 - f) * half).raw(),
-                  ((three * f3 - five * f2 + two) * half).raw(),
-                  ((four * f2 + f - three * f3) * half).raw(),
-                  0}};
-  out.w[3] = kOne - out.w[0] - out.w[1] - out.w[2];  // = (f^3 - f^2)/2, sum exactly 1
-  return out;
+Weights catmull_rom(uint32_t f) {
+  const uint32_t g = kWeightOne - f;
+  const uint64_t half = uint64_t{1} << (kWeightBits - 1);
+  const uint32_t fg = static_cast<uint32_t>((uint64_t{f} * g + half) >> kWeightBits);  // <= 2^28
+  // f g^2 / 2 and f^2 g / 2: one more bit of shift halves them.
+  const int32_t a = static_cast<int32_t>((uint64_t{fg} * g + 2 * half) >> (kWeightBits + 1));
+  const int32_t b = static_cast<int32_t>((uint64_t{fg} * f + 2 * half) >> (kWeightBits + 1));
+  const int32_t fs = static_cast<int32_t>(f), gs = static_cast<int32_t>(g);
+  return {{-a, gs + 2 * a - b, fs - a + 2 * b, -b}};
+}
+
+// The bicubic kernel k[j][i] = wr[j] x wt[i] (Q30; j along the rack, i along
+// travel), shared by the six quantities. Each column's last entry is wt[i]
+// minus the other three, so the column sums to wt[i] and the kernel to
+// exactly one: rounding a product (to nearest, ties up: a weight has no
+// sign symmetry to keep) only moves weight between neighbouring nodes, an
+// error proportional to how much the values differ there, not to their size.
+struct Kernel {
+  int32_t k[4][4];
+};
+
+int32_t kernel_entry(int32_t wr, int32_t wt) {
+  const int64_t half = int64_t{1} << (kWeightBits - 1);
+  return static_cast<int32_t>(floor_shift(int64_t{wr} * wt + half, kWeightBits));
+}
+
+void bicubic_kernel(const Weights& wt, const Weights& wr, Kernel& out) {
+  for (int i = 0; i < 4; ++i) {
+    out.k[0][i] = kernel_entry(wr.w[0], wt.w[i]);
+    out.k[1][i] = kernel_entry(wr.w[1], wt.w[i]);
+    out.k[2][i] = kernel_entry(wr.w[2], wt.w[i]);
+    // No overflow: partial sums of wr lie within [-2/27, 1 + 2/27].
+    out.k[3][i] = wt.w[i] - out.k[0][i] - out.k[1][i] - out.k[2][i];
+  }
+}
+
+// One quantity's 4 x 4 nodes from (r, c) against the kernel (Q16 x Q30 =
+// Q46). Written out in full: the target build (-Os) keeps loops and small
+// calls, which cost more here than the multiply-accumulates themselves.
+int64_t patch_sum(const int32_t (&v)[kRackNodes][kTravelNodes], int r, int c, const Kernel& k) {
+  const int32_t* v0 = v[r] + c;
+  const int32_t* v1 = v[r + 1] + c;
+  const int32_t* v2 = v[r + 2] + c;
+  const int32_t* v3 = v[r + 3] + c;
+  const int32_t(&k0)[4] = k.k[0];
+  const int32_t(&k1)[4] = k.k[1];
+  const int32_t(&k2)[4] = k.k[2];
+  const int32_t(&k3)[4] = k.k[3];
+  return int64_t{v0[0]} * k0[0] + int64_t{v0[1]} * k0[1] + int64_t{v0[2]} * k0[2] +
+         int64_t{v0[3]} * k0[3] + int64_t{v1[0]} * k1[0] + int64_t{v1[1]} * k1[1] +
+         int64_t{v1[2]} * k1[2] + int64_t{v1[3]} * k1[3] + int64_t{v2[0]} * k2[0] +
+         int64_t{v2[1]} * k2[1] + int64_t{v2[2]} * k2[2] + int64_t{v2[3]} * k2[3] +
+         int64_t{v3[0]} * k3[0] + int64_t{v3[1]} * k3[1] + int64_t{v3[2]} * k3[2] +
+         int64_t{v3[3]} * k3[3];
 }
 
 // Position of x on the node grid: the cell's first inner node (1-based, the
-// ring is node 0), its fraction, and whether x had to be clamped.
+// ring is node 0), its fraction (Q30), and whether x had to be clamped.
 struct Cell {
   int index;
-  Fixed fraction;
+  uint32_t fraction;
   bool clamped;
 };
 
+// (x - min) * inv_step is formed exactly as a 64-bit Q48 product: for tables
+// from build_tables it is at most about intervals x 2^48 < 2^53. Unsigned,
+// so any other table gives a bounded wrong cell, never undefined behaviour.
 Cell locate(Fixed x, Fixed min, Fixed max, Fixed inv_step, int intervals) {
-  Cell c = {1, Fixed(), false};
+  Cell c = {1, 0, false};
   if (x < min) {
     x = min;
     c.clamped = true;
@@ -44,18 +117,18 @@ Cell locate(Fixed x, Fixed min, Fixed max, Fixed inv_step, int intervals) {
     x = max;
     c.clamped = true;
   }
-  const Fixed u = (x - min) * inv_step;  // in [0, intervals] up to rounding
-  int64_t whole = u.raw() >> Fixed::kFractionBits;  // u >= 0
-  if (whole > intervals - 1) whole = intervals - 1;
+  const uint64_t offset = static_cast<uint64_t>(x.raw()) - static_cast<uint64_t>(min.raw());
+  const uint64_t u = offset * static_cast<uint64_t>(inv_step.raw());  // Q48, >= 0
+  const uint64_t last = static_cast<uint64_t>(intervals - 1);
+  const uint64_t whole = (u >> kPositionBits) < last ? u >> kPositionBits : last;
   c.index = 1 + static_cast<int>(whole);
-  c.fraction = u - Fixed::from_int(static_cast<int>(whole));
-  if (c.fraction > Fixed::from_int(1)) c.fraction = Fixed::from_int(1);
+  // At the far edge u may reach (or, rounded, pass) the end of the last cell.
+  const uint64_t rest = u - (whole << kPositionBits);
+  const int drop = kPositionBits - kWeightBits;
+  c.fraction = rest >= (uint64_t{1} << kPositionBits)
+                   ? kWeightOne
+                   : static_cast<uint32_t>((rest + (uint64_t{1} << (drop - 1))) >> drop);
   return c;
-}
-
-int64_t round_shift(int64_t v, int s) {
-  const int64_t half = int64_t{1} << (s - 1);
-  return v >= 0 ? (v + half) >> s : -((-v + half) >> s);
 }
 
 }  // namespace
@@ -68,28 +141,25 @@ Fixed node_rack(const CornerTables& t, int j) {
   return t.domain.rack_min + Fixed::from_int(j - 1) * t.rack_step;
 }
 
-Estimate estimate(const CornerTables& t, Fixed travel, Fixed rack) {
-  Estimate e = {};
+void estimate_into(const CornerTables& t, Fixed travel, Fixed rack, Estimate& e) {
   const Cell ct = locate(travel, t.domain.travel_min, t.domain.travel_max, t.inv_travel_step,
                          kTravelIntervals);
-  Cell cr = {1, Fixed(), false};
+  Cell cr = {1, 0, false};  // not steered: row 1 with weight one
   if (t.domain.steered)
     cr = locate(rack, t.domain.rack_min, t.domain.rack_max, t.inv_rack_step, kRackIntervals);
   e.travel_clamped = ct.clamped;
   e.rack_clamped = cr.clamped;
-  const Weights wt = catmull_rom(ct.fraction);
-  const Weights wr = catmull_rom(cr.fraction);
+  Kernel k;
+  bicubic_kernel(catmull_rom(ct.fraction), catmull_rom(cr.fraction), k);
   for (int q = 0; q < kQuantities; ++q) {
-    int64_t sum = 0;  // Q16 x Q24 x Q24 >> 24 = Q40
-    for (int dj = 0; dj < 4; ++dj) {
-      const int32_t* row = t.values[q][cr.index - 1 + dj] + (ct.index - 1);
-      int64_t along = 0;  // Q16 x Q24: |values| < 2^31, |weights| < 2^25, 4 terms
-      for (int di = 0; di < 4; ++di) along += static_cast<int64_t>(row[di]) * wt.w[di];
-      sum += round_shift(along, Fixed::kFractionBits) * wr.w[dj];
-    }
-    // Q16+24 -> Q24
-    e.value[q] = Fixed::from_raw(round_shift(sum, kValueFractionBits));
+    const int64_t sum = patch_sum(t.values[q], cr.index - 1, ct.index - 1, k);  // Q46
+    e.value[q] = Fixed::from_raw(round_shift(sum, kSumBits - Fixed::kFractionBits));
   }
+}
+
+Estimate estimate(const CornerTables& t, Fixed travel, Fixed rack) {
+  Estimate e;  // every member is set by estimate_into
+  estimate_into(t, travel, rack, e);
   return e;
 }
 

@@ -38,8 +38,8 @@ struct CornerTables {
   Domain domain;
   Fixed travel_step;      // mm between nodes
   Fixed rack_step;
-  Fixed inv_travel_step;  // 1 / step
-  Fixed inv_rack_step;
+  Fixed inv_travel_step;  // 1 / step (Q24 like any Fixed; estimate() multiplies
+  Fixed inv_rack_step;    // its raw by the raw offset from min: a 64-bit Q48 product)
   int32_t values[kQuantities][kRackNodes][kTravelNodes];  // Q15.16
 };
 
@@ -52,8 +52,15 @@ struct Estimate {
   bool rack_clamped;
 };
 
-// O(1), bounded: two clamps, 4 x 4 Catmull-Rom weights, 120 multiply-adds.
+// O(1), bounded: two clamps, one 64-bit product per axis to locate the
+// cell, Catmull-Rom weights along each axis, their 4 x 4 product kernel, and
+// 96 multiply-adds (6 quantities x 16 nodes), all 32 x 32 -> 64-bit
+// (formats in corner_tables.cpp): weights and kernel in Q30, sums in Q46
+// int64, rounded once to the Q24 result. The kernel sums to exactly one.
 Estimate estimate(const CornerTables& t, Fixed travel, Fixed rack);
+// The same, written into `out` (every member): the module keeps each
+// corner's last estimate, and this spares it a 56-byte copy per frame.
+void estimate_into(const CornerTables& t, Fixed travel, Fixed rack, Estimate& out);
 
 // Travel and rack of node (i, j); i in [0, kTravelNodes), j in [0, kRackNodes).
 Fixed node_travel(const CornerTables& t, int i);

@@ -215,6 +215,101 @@ double oracle_limit(const oracle::ExactOracle& o, double rack, double lo, double
   return lo;
 }
 
+// --- the estimate's integer arithmetic against the same interpolation in
+// double: the textbook Catmull-Rom weights on the stored Q16 values, at the
+// cell and fraction the table's own inv_step places x in. What is left is
+// the firmware's intermediate rounding (Q30 fraction, weights and kernel,
+// the Q24 result), which must stay far below the table's own quantisation.
+
+struct RefCell {
+  int index;  // first inner node of the cell, 1-based
+  double f;
+};
+
+RefCell ref_locate(Fixed x, Fixed min, Fixed max, Fixed inv_step, int intervals) {
+  const int64_t xr = x < min ? min.raw() : (x > max ? max.raw() : x.raw());
+  // (x - min) * inv_step in units: both factors are exact doubles, and the
+  // product (< 2^53 for a built table) rounds by at most 1e-16 relative.
+  const double u = static_cast<double>(xr - min.raw()) * static_cast<double>(inv_step.raw()) /
+                   (static_cast<double>(Fixed::kOne) * static_cast<double>(Fixed::kOne));
+  int whole = static_cast<int>(floor(u));
+  if (whole > intervals - 1) whole = intervals - 1;
+  const double f = u - whole;
+  return {1 + whole, f > 1.0 ? 1.0 : f};
+}
+
+void ref_weights(double f, double (&w)[4]) {
+  const double f2 = f * f, f3 = f2 * f;
+  w[0] = (-f3 + 2 * f2 - f) / 2;
+  w[1] = (3 * f3 - 5 * f2 + 2) / 2;
+  w[2] = (-3 * f3 + 4 * f2 + f) / 2;
+  w[3] = (f3 - f2) / 2;
+}
+
+struct RefValue {
+  double value;   // units (deg or mm)
+  double spread;  // max - min of the 16 node values used
+};
+
+RefValue ref_estimate(const tables::CornerTables& t, Fixed travel, Fixed rack, int q) {
+  const RefCell ct = ref_locate(travel, t.domain.travel_min, t.domain.travel_max, t.inv_travel_step,
+                                tables::kTravelIntervals);
+  const RefCell cr = t.domain.steered ? ref_locate(rack, t.domain.rack_min, t.domain.rack_max,
+                                                   t.inv_rack_step, tables::kRackIntervals)
+                                      : RefCell{1, 0.0};
+  double wt[4], wr[4];
+  ref_weights(ct.f, wt);
+  ref_weights(cr.f, wr);
+  RefValue r = {0.0, 0.0};
+  double lo = 1e300, hi = -1e300;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const double v = t.values[q][cr.index - 1 + j][ct.index - 1 + i] / 65536.0;
+      r.value += wr[j] * wt[i] * v;
+      lo = fmin(lo, v);
+      hi = fmax(hi, v);
+    }
+  r.spread = hi - lo;
+  return r;
+}
+
+// Firmware rounding bound: the Q24 result (half of 2^-24) plus the kernel's
+// rounding, which only moves weight between nodes (about 20 x 2^-31 of it,
+// acting on the spread of the values, not on their size).
+double rounding_tolerance(double spread) { return 1e-7 + 2e-8 * spread; }
+
+// Estimates at `n` random points (a quarter of them outside the domain) and
+// at every node against the double reference; returns the worst difference.
+double check_against_reference(const tables::CornerTables& t, int n, uint64_t seed) {
+  fixed_helpers::Rng rng(seed);
+  const double tmin = to_double(t.domain.travel_min), tmax = to_double(t.domain.travel_max);
+  const double rmin = to_double(t.domain.rack_min), rmax = to_double(t.domain.rack_max);
+  double worst = 0.0;
+  auto one = [&](Fixed travel, Fixed rack) {
+    const tables::Estimate e = tables::estimate(t, travel, rack);
+    for (int q = 0; q < tables::kQuantities; ++q) {
+      const RefValue r = ref_estimate(t, travel, rack, q);
+      const double d = fabs(to_double(e.value[q]) - r.value);
+      worst = fmax(worst, d);
+      if (!(d <= rounding_tolerance(r.spread)))
+        FAIL(at_text((std::string("reference ") + kNames[q]).c_str(), to_double(travel),
+                     to_double(rack), d).c_str());
+    }
+  };
+  for (int k = 0; k < n; ++k) {
+    const double widen = k % 4 == 0 ? 0.2 : 0.0;  // some clamped inputs too
+    const double tr = rng.uniform(tmin - widen * (tmax - tmin), tmax + widen * (tmax - tmin));
+    const double rk = rng.uniform(rmin - widen * (rmax - rmin), rmax + widen * (rmax - rmin));
+    one(to_fixed(tr), to_fixed(rk));
+  }
+  for (int i = 1; i <= tables::kTravelIntervals + 1; ++i)
+    for (int j = 1; j <= tables::kRackIntervals + 1; ++j)
+      one(tables::node_travel(t, i), tables::node_rack(t, j));
+  one(t.domain.travel_min, t.domain.rack_min);
+  one(t.domain.travel_max, t.domain.rack_max);
+  return worst;
+}
+
 }  // namespace
 
 TEST_GROUP(Tables){};
@@ -406,4 +501,81 @@ TEST(Tables, ValueBeyondTheQ16RangeIsOutOfRange) {
   const geometries::Solved s = geometries::solve_from_design(kd, to_double(r.travel), to_double(r.rack));
   CHECK(s.report.status == kingpin::SolveStatus::ok);
   CHECK(fmax(fabs(s.c.scrub_mm), fabs(s.c.trail_mm)) >= 32768.0);
+}
+
+// The integer estimate is the Catmull-Rom interpolation of the stored values
+// to within its documented rounding, far below the Q16 quantisation
+// (7.6e-6) and the interpolation error against the exact solver.
+TEST(Tables, EstimateMatchesDoubleInterpolationOfTheStoredValues) {
+  const int n = fixed_helpers::samples(20000, 2000);
+  const double front = check_against_reference(front_tables(), n, 41);
+  const double rear = check_against_reference(rear_tables(), n, 42);
+  char buf[160];
+  snprintf(buf, sizeof buf, "estimate vs double interpolation of the same values: front %.3g, rear %.3g",
+           front, rear);
+  UT_PRINT(buf);
+  CHECK(front < 1e-6);
+  CHECK(rear < 1e-6);
+}
+
+// Any table build_tables may produce (|value| < 2^31 in Q16) is estimated
+// without overflow: values at the extremes, in patterns that make the
+// Catmull-Rom overshoot largest, still match the double reference (UBSan
+// would also catch a signed overflow here).
+TEST(Tables, ExtremeTableValuesDoNotOverflow) {
+  static tables::CornerTables t;
+  t = front_tables();
+  fixed_helpers::Rng rng(7);
+  for (int pattern = 0; pattern < 4; ++pattern) {
+    for (int q = 0; q < tables::kQuantities; ++q)
+      for (int j = 0; j < tables::kRackNodes; ++j)
+        for (int i = 0; i < tables::kTravelNodes; ++i) {
+          int32_t v = 0;
+          switch (pattern) {
+            case 0: v = ((i + j) % 2 == 0) ? INT32_MAX : INT32_MIN; break;  // checkerboard
+            case 1: v = (i % 4 == 1 || i % 4 == 2) == (j % 4 == 1 || j % 4 == 2) ? INT32_MAX : INT32_MIN; break;
+            case 2: v = static_cast<int32_t>(static_cast<uint32_t>(rng.next())); break;
+            default: v = q % 2 == 0 ? INT32_MIN : INT32_MAX; break;  // constant
+          }
+          t.values[q][j][i] = v;
+        }
+    check_against_reference(t, fixed_helpers::samples(3000, 300), 100 + static_cast<uint64_t>(pattern));
+  }
+}
+
+// The kernel sums to exactly one: a constant table gives its value exactly,
+// wherever it is read.
+TEST(Tables, ConstantTableIsReproducedExactly) {
+  static tables::CornerTables t;
+  t = front_tables();
+  const int32_t constants[] = {0, 1, -1, 65536 * 7 + 12345, -98765432, INT32_MAX, INT32_MIN};
+  fixed_helpers::Rng rng(3);
+  for (int32_t c : constants) {
+    for (int q = 0; q < tables::kQuantities; ++q)
+      for (int j = 0; j < tables::kRackNodes; ++j)
+        for (int i = 0; i < tables::kTravelNodes; ++i) t.values[q][j][i] = c;
+    for (int n = 0; n < 500; ++n) {
+      const Fixed travel = to_fixed(rng.uniform(-70.0, 70.0)), rack = to_fixed(rng.uniform(-25.0, 25.0));
+      const tables::Estimate e = tables::estimate(t, travel, rack);
+      for (int q = 0; q < tables::kQuantities; ++q)
+        CHECK(e.value[q].raw() == int64_t{c} * (int64_t{1} << (Fixed::kFractionBits - 16)));
+    }
+  }
+}
+
+// estimate_into() writes what estimate() returns, every member.
+TEST(Tables, EstimateIntoMatchesEstimate) {
+  fixed_helpers::Rng rng(11);
+  for (int n = 0; n < 1000; ++n) {
+    const Fixed travel = to_fixed(rng.uniform(-70.0, 70.0)), rack = to_fixed(rng.uniform(-25.0, 25.0));
+    const tables::Estimate want = tables::estimate(front_tables(), travel, rack);
+    tables::Estimate got;  // stale contents that must all be overwritten
+    for (Fixed& v : got.value) v = Fixed::from_raw(-123456789);
+    got.travel_clamped = !want.travel_clamped;
+    got.rack_clamped = !want.rack_clamped;
+    tables::estimate_into(front_tables(), travel, rack, got);
+    for (int q = 0; q < tables::kQuantities; ++q) CHECK(got.value[q] == want.value[q]);
+    CHECK(got.travel_clamped == want.travel_clamped);
+    CHECK(got.rack_clamped == want.rack_clamped);
+  }
 }
