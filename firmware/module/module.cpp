@@ -119,7 +119,8 @@ void Module::on_ride_height(int corner, const CanFrame& f) {
   if (ok) {
     Fixed rack = Fixed();
     if (uses_rack(corner)) rack = is_right(corner) ? -rack_mm_ : rack_mm_;
-    c.last = tables::estimate(*c.tables, can::from_raw(r.raw, can::signal::kTravel), rack);
+    // Straight into the corner's state: no 56-byte Estimate copied per frame.
+    tables::estimate_into(*c.tables, can::from_raw(r.raw, can::signal::kTravel), rack, c.last);
     c.has_last = true;
   }
   answer(corner, ok, now);
