@@ -65,6 +65,13 @@ class Fixed {
     return signed_result(overflow, q, negative);
   }
 
+  // a / 2, rounded as operator/ rounds it (to nearest, ties away from
+  // zero), by a shift: the solver halves every distance residual.
+  friend constexpr Fixed half(Fixed a) {
+    const int64_t m = static_cast<int64_t>((magnitude(a.raw_) + 1u) >> 1);
+    return Fixed(a.raw_ < 0 ? -m : m);
+  }
+
   friend constexpr bool operator<(Fixed a, Fixed b) { return a.raw_ < b.raw_; }
   friend constexpr bool operator>(Fixed a, Fixed b) { return a.raw_ > b.raw_; }
   friend constexpr bool operator<=(Fixed a, Fixed b) { return a.raw_ <= b.raw_; }

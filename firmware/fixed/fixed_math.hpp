@@ -43,4 +43,9 @@ struct Math<fixed::Fixed> {
   static constexpr F min_separation() { return F::from_raw(16777); } // ~1e-3 mm
 };
 
+template <>
+struct Half<fixed::Fixed> {
+  static constexpr fixed::Fixed of(fixed::Fixed x) { return half(x); }
+};
+
 }  // namespace kingpin

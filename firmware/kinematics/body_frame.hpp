@@ -102,4 +102,21 @@ constexpr Vec3<T> body_point_change(const BodyCoefficients<T>& c,
          (c.along_w * c.scale_w) * (cross(dbu, bv) + cross(bu, dbv));
 }
 
+// The gradient of body_point(c, u, v).y with respect to u (into d_u) and to
+// v (into d_v): the same values body_point_change() gives for each unit
+// change of u and of v, from the few products that are not zero. With
+// bu = su u, bv = sv v the point is au bu + av bv + aw sw (bu x bv), and
+// (bu x bv).y = bu.z bv.x - bu.x bv.z.
+template <typename T>
+constexpr void body_point_height_gradient(const BodyCoefficients<T>& c,
+                                          const Vec3<T>& u, const Vec3<T>& v,
+                                          Vec3<T>& d_u, Vec3<T>& d_v) {
+  const T zero = Math<T>::from_int(0);
+  const T w = c.along_w * c.scale_w;
+  const T bu_x = c.scale_u * u.x, bu_z = c.scale_u * u.z;
+  const T bv_x = c.scale_v * v.x, bv_z = c.scale_v * v.z;
+  d_u = {w * (zero - c.scale_u * bv_z), c.along_u * c.scale_u, w * (c.scale_u * bv_x)};
+  d_v = {w * (bu_z * c.scale_v), c.along_v * c.scale_v, w * (zero - bu_x * c.scale_v)};
+}
+
 }  // namespace kingpin

@@ -44,6 +44,7 @@ template <typename T>
 struct Linkage {
   CornerGeometry<T> geometry;
   T length[kDistanceResiduals];       // design lengths, mm
+  T length_sq[kDistanceResiduals];    // length * length, mm^2
   T inv_length[kDistanceResiduals];   // 1 / length
   BodyCoefficients<T> wheel_centre;   // WC - LBJ in (UBJ-LBJ, TRO-LBJ, w)
   BodyCoefficients<T> spin_axis;      // spin axis in the same basis
@@ -93,9 +94,9 @@ constexpr Vec3<T> spin_axis_of(const Linkage<T>& k, const Pose<T>& p) {
 namespace detail {
 
 template <typename T>
-constexpr T distance_residual(const Vec3<T>& d, const T& length,
+constexpr T distance_residual(const Vec3<T>& d, const T& length_sq,
                               const T& inv_length) {
-  return (norm2(d) - length * length) * inv_length / Math<T>::from_int(2);
+  return Half<T>::of((norm2(d) - length_sq) * inv_length);
 }
 
 // The two points each distance residual joins. Unknown blocks are 0 (UBJ),
@@ -143,7 +144,7 @@ constexpr void residuals(const Linkage<T>& k, const Pose<T>& p,
                          const Target<T>& t, T (&r)[kUnknowns]) {
   for (int i = 0; i < kDistanceResiduals; ++i) {
     r[i] = detail::distance_residual(detail::residual_vector(k, p, i, t.rack),
-                                     k.length[i], k.inv_length[i]);
+                                     k.length_sq[i], k.inv_length[i]);
   }
   r[8] = wheel_centre_of(k, p).y -
          (k.geometry.points.wheel_centre.y + t.travel);
@@ -166,18 +167,17 @@ constexpr void jacobian(const Linkage<T>& k, const Pose<T>& p, const T& rack,
     }
   }
   // r8 = WC.y = LBJ.y + body_point(u, v).y with u = UBJ-LBJ, v = TRO-LBJ:
-  // its gradient along each unit direction of u and of v.
-  const Vec3<T> u = p.ubj - p.lbj;
-  const Vec3<T> v = p.tro - p.lbj;
+  // its gradient in u and in v, and LBJ's through both and its own y.
+  Vec3<T> du = {};
+  Vec3<T> dv = {};
+  body_point_height_gradient(k.wheel_centre, p.ubj - p.lbj, p.tro - p.lbj, du, dv);
   const T one = Math<T>::from_int(1);
-  const Vec3<T> none = {zero, zero, zero};
-  const Vec3<T> axes[3] = {{one, zero, zero}, {zero, one, zero}, {zero, zero, one}};
+  const T gu[3] = {du.x, du.y, du.z};
+  const T gv[3] = {dv.x, dv.y, dv.z};
   for (int a = 0; a < 3; ++a) {
-    const T du = body_point_change(k.wheel_centre, u, v, axes[a], none).y;
-    const T dv = body_point_change(k.wheel_centre, u, v, none, axes[a]).y;
-    jac[8][a] = du;
-    jac[8][6 + a] = dv;
-    jac[8][3 + a] = (a == 1 ? one : zero) - du - dv;
+    jac[8][a] = gu[a];
+    jac[8][6 + a] = gv[a];
+    jac[8][3 + a] = (a == 1 ? one : zero) - gu[a] - gv[a];
   }
 }
 

@@ -143,6 +143,7 @@ constexpr GeometryCheck<T> make_linkage(const CornerGeometry<T>& g,
   const Target<T> still = {zero, zero};
   for (int i = 0; i < kDistanceResiduals; ++i) {
     out.length[i] = Math<T>::sqrt(norm2(detail::residual_vector(out, design, i, zero)));
+    out.length_sq[i] = out.length[i] * out.length[i];
     out.inv_length[i] = one / out.length[i];
   }
   const Hardpoints<T>& h = g.points;

@@ -26,4 +26,12 @@ namespace kingpin {
 template <typename T>
 struct Math;  // specialised per number type; see above
 
+// x / 2, rounded as T's own division rounds it. A number type whose
+// division is dear may specialise it with something cheaper that gives the
+// same results (the fixed-point type does: a shift).
+template <typename T>
+struct Half {
+  static constexpr T of(const T& x) { return x / Math<T>::from_int(2); }
+};
+
 }  // namespace kingpin

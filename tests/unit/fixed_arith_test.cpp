@@ -251,6 +251,31 @@ TEST(FixedArith, DivRoundedToNearestTiesAway) {
   }
 }
 
+// half(a) is the solver's cheap a / 2: it must be division's result to the
+// bit (and so a/2 correctly rounded, ties away from zero) for every input.
+TEST(FixedArith, HalfIsDivisionByTwo) {
+  const Fixed two = Fixed::from_int(2);
+  auto check_half = [&](int64_t a) {
+    const int64_t got = half(raw(a)).raw();
+    LONGLONGS_EQUAL_TEXT((raw(a) / two).raw(), got, text("half", a, 2, got).c_str());
+    check_rounded(a, 2, got, text("half", a, 2, got));
+  };
+  for (int64_t a : kEdges) {
+    check_half(a);
+    check_half(-a);
+  }
+  for (int64_t a = -1000; a <= 1000; ++a) check_half(a);  // every tie near zero
+  // Ties away from zero, by hand: 3/2 -> 2, -3/2 -> -2, 1/2 -> 1.
+  LONGLONGS_EQUAL(2, half(raw(3)).raw());
+  LONGLONGS_EQUAL(-2, half(raw(-3)).raw());
+  LONGLONGS_EQUAL(1, half(raw(1)).raw());
+  LONGLONGS_EQUAL(int64_t{1} << 62, half(raw(kMax)).raw());
+  LONGLONGS_EQUAL(-(int64_t{1} << 62), half(raw(kMin)).raw());
+  Rng rng(0xA11CE006);
+  const int n = fixed_helpers::samples(100000);
+  for (int i = 0; i < n; ++i) check_half(rng.signed_log_uniform());
+}
+
 TEST(FixedArith, AgreesWithLongDouble) {
   // A coarse second opinion in a different arithmetic: moderate operands,
   // whose exact product and quotient long double's 64-bit mantissa holds
