@@ -36,14 +36,18 @@ class Fixed {
   }
   constexpr int64_t raw() const { return raw_; }
 
-  friend constexpr Fixed operator+(Fixed a, Fixed b) { return saturate_sum(a.raw_, b.raw_); }
-  friend constexpr Fixed operator-(Fixed a, Fixed b) { return saturate_sum(a.raw_, -b.raw_); }
-  friend constexpr Fixed operator-(Fixed a) { return Fixed(-a.raw_); }
-  friend constexpr Fixed operator*(Fixed a, Fixed b) {
-    const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
-    const U128 p = mul_wide(magnitude(a.raw_), magnitude(b.raw_));
-    const U128 rounded = shift_right(add(p, uint64_t{1} << (kFractionBits - 1)), kFractionBits);
-    return signed_result(rounded.hi != 0, rounded.lo, negative);
+  // The small operators are always inlined: a 32-bit target would
+  // otherwise call them with their operands and result in memory, which
+  // costs more than the operation (the solver spends most of its time here).
+  [[gnu::always_inline]] friend constexpr Fixed operator+(Fixed a, Fixed b) {
+    return Fixed(saturate_sum(a.raw_, b.raw_));
+  }
+  [[gnu::always_inline]] friend constexpr Fixed operator-(Fixed a, Fixed b) {
+    return Fixed(saturate_sum(a.raw_, -b.raw_));
+  }
+  [[gnu::always_inline]] friend constexpr Fixed operator-(Fixed a) { return Fixed(-a.raw_); }
+  [[gnu::always_inline]] friend constexpr Fixed operator*(Fixed a, Fixed b) {
+    return Fixed(multiply(a.raw_, b.raw_));
   }
   friend constexpr Fixed operator/(Fixed a, Fixed b) {
     const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
@@ -82,6 +86,47 @@ class Fixed {
  private:
   constexpr explicit Fixed(int64_t raw) : raw_(raw) {}
 
+  // a b / 2^24 rounded to nearest, ties away from zero, saturated. The
+  // product of the magnitudes is formed from as few 32 x 32 -> 64-bit
+  // products as their sizes need (one when both are below 2^32, i.e. |v| <
+  // 256, two when one is), since a Cortex-M has nothing wider; every path
+  // is the same exact product, so the results do not depend on the path.
+  // Raw int64s in and out, so a 32-bit target passes them in registers.
+  static constexpr int64_t multiply(int64_t a, int64_t b) {
+    const bool negative = (a < 0) != (b < 0);
+    uint64_t m = magnitude(a);
+    uint64_t n = magnitude(b);
+    constexpr uint64_t kHalf = uint64_t{1} << (kFractionBits - 1);
+    constexpr uint64_t kLow = 0xFFFFFFFFu;
+    uint64_t q = 0;  // the rounded magnitude
+    if (n > kLow) {  // keep the larger in m
+      const uint64_t t = m;
+      m = n;
+      n = t;
+    }
+    if (n > kLow) {  // both need 64 bits: the full 128-bit product
+      const U128 p = mul_wide(m, n);
+      const U128 rounded = shift_right(add(p, kHalf), kFractionBits);
+      if (rounded.hi != 0) return saturated(negative);
+      q = rounded.lo;
+    } else if (m > kLow) {  // m n = hi 2^32 + lo (96 bits), n < 2^32
+      const uint64_t lo = low_product(m, n);
+      const uint64_t hi = low_product(m >> 32, n) + (lo >> 32);  // < 2^64
+      // 2^32 is a multiple of 2^24: the rounding only sees the low word.
+      if (hi >= uint64_t{1} << (64 - 1 - (32 - kFractionBits))) return saturated(negative);
+      q = (hi << (32 - kFractionBits)) + (((lo & kLow) + kHalf) >> kFractionBits);
+    } else {  // both below 2^32: one product, < 2^64 - 2^33, and no overflow
+      q = (low_product(m, n) + kHalf) >> kFractionBits;
+    }
+    if (q > static_cast<uint64_t>(kMaxRaw)) return saturated(negative);
+    return negative ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+  }
+  // The product of the low 32 bits of a and b (one 32 x 32 -> 64 multiply).
+  static constexpr uint64_t low_product(uint64_t a, uint64_t b) {
+    return uint64_t{static_cast<uint32_t>(a)} * static_cast<uint32_t>(b);
+  }
+  static constexpr int64_t saturated(bool negative) { return negative ? kMinRaw : kMaxRaw; }
+
   static constexpr uint64_t magnitude(int64_t v) {
     return v < 0 ? uint64_t{0} - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
   }
@@ -92,10 +137,13 @@ class Fixed {
     const int64_t v = static_cast<int64_t>(m);
     return Fixed(negative ? -v : v);
   }
-  static constexpr Fixed saturate_sum(int64_t a, int64_t b) {
-    if (b > 0 && a > kMaxRaw - b) return Fixed(kMaxRaw);
-    if (b < 0 && a < kMinRaw - b) return Fixed(kMinRaw);
-    return Fixed(a + b);
+  // a + b for a, b in [kMinRaw, kMaxRaw], saturated to that range: the
+  // wrapped sum, replaced when it overflowed (its sign differs from both
+  // operands') or landed on INT64_MIN, just below the range.
+  [[gnu::always_inline]] static constexpr int64_t saturate_sum(int64_t a, int64_t b) {
+    const int64_t s = static_cast<int64_t>(static_cast<uint64_t>(a) + static_cast<uint64_t>(b));
+    if (((a ^ s) & (b ^ s)) < 0) return a < 0 ? kMinRaw : kMaxRaw;
+    return s < kMinRaw ? kMinRaw : s;
   }
 
   int64_t raw_;

@@ -222,6 +222,56 @@ TEST(FixedArith, MulRoundedToNearestTiesAway) {
   }
 }
 
+// The multiply takes one of three paths by operand size (both magnitudes
+// below 2^32, one of them, neither): each path's edges, its rounding ties
+// and, for the wide paths, the saturation boundary, against the exact
+// product.
+TEST(FixedArith, MulEveryPathAtItsEdges) {
+  const int64_t k32 = int64_t{1} << 32;
+  const int64_t sizes[] = {0, 1, 3, (int64_t{1} << 23) + 1, Fixed::kOne, k32 - 2, k32 - 1,
+                           k32, k32 + 1, 3 * k32 + 12345, int64_t{1} << 40,
+                           (int64_t{1} << 55) + 7, kMax};
+  for (int64_t a : sizes)
+    for (int64_t b : sizes) {
+      check_mul(a, b);
+      check_mul(-a, b);
+      check_mul(a, -b);
+      check_mul(-a, -b);
+    }
+  // Exact ties (the product is 2^23 modulo 2^24) in each path.
+  const int64_t tie_pairs[][2] = {
+      {3, int64_t{1} << 23},                                   // one product
+      {(int64_t{1} << 40) + 1, int64_t{1} << 23},              // two
+      {(int64_t{1} << 33) + 1, (int64_t{1} << 33) + (int64_t{1} << 23)}};  // four
+  for (const auto& t : tie_pairs) {
+    const Int128 p = static_cast<Int128>(t[0]) * t[1];
+    CHECK(p % kOne == kOne / 2);
+    LONGLONGS_EQUAL(static_cast<int64_t>(p / kOne) + 1, (raw(t[0]) * raw(t[1])).raw());
+    LONGLONGS_EQUAL(-(static_cast<int64_t>(p / kOne) + 1), (raw(-t[0]) * raw(t[1])).raw());
+    check_mul(t[0], t[1]);
+    check_mul(t[1], -t[0]);
+  }
+  // Around the largest product that fits (|a b| / 2^24 just below 2^63),
+  // with the smaller operand below 2^32 and above it.
+  const int64_t small_b[] = {(int64_t{1} << 31) + 1, k32 - 1, k32 + 3, int64_t{1} << 40};
+  for (int64_t b : small_b) {
+    const Int128 limit = (static_cast<Int128>(kMax) * kOne + kOne / 2) / b;
+    for (int64_t d = -3; d <= 3; ++d) {
+      const int64_t a = static_cast<int64_t>(limit) + d;
+      check_mul(a, b);
+      check_mul(-a, b);
+    }
+  }
+  // Random operands around the path boundaries.
+  Rng rng(0xA11CE007);
+  const int n = fixed_helpers::samples(100000);
+  for (int i = 0; i < n; ++i) {
+    const int64_t a = static_cast<int64_t>(rng.next() % (uint64_t{1} << 34)) - (int64_t{1} << 33);
+    const int64_t b = static_cast<int64_t>(rng.next() % (uint64_t{1} << 34)) - (int64_t{1} << 33);
+    check_mul(a, b);
+  }
+}
+
 TEST(FixedArith, DivRoundedToNearestTiesAway) {
   for (int64_t a : kEdges)
     for (int64_t b : kEdges)
