@@ -1,10 +1,12 @@
 // The fixed-step incremental solver: march from a solved pose toward a
-// target in equal sub-steps no longer than kMarchStepMm, and close every
-// sub-step with Newton's method warm-started from the previous one.
+// target in equal sub-steps no longer than a policy's step (kMarchStepMm by
+// default), and close every sub-step with Newton's method warm-started from
+// the previous one.
 //
 // Worst case per call: kMaxSubsteps * kMaxNewtonIterations Newton
-// iterations, each one Jacobian, one residual evaluation and one 9 x 9
-// solve; both bounds are compile-time constants.
+// iterations, each at most one Jacobian and its factorisation, one residual
+// evaluation and one 9 x 9 solve, plus one residual evaluation per
+// sub-step; both bounds are compile-time constants, whatever the policy.
 #pragma once
 
 #include "kinematics/linear_solve.hpp"
@@ -16,6 +18,27 @@ namespace kingpin {
 constexpr int kMarchStepMm = 2;           // longest sub-step, in travel or rack
 constexpr int kMaxSubsteps = 256;         // longer paths take longer sub-steps
 constexpr int kMaxNewtonIterations = 12;  // per sub-step
+// The chord method keeps a Jacobian factorisation while each step shrinks
+// the worst residual at least this many times over. Demanding: a slower
+// chord would spend the iteration bound (at 4x, a one-call solve from
+// design to travel 10, rack 20 of the FS front corner did not converge in
+// 12 iterations; at 16x every such far start converges within 8, and the
+// table build's steps, which contract far faster, are unaffected).
+constexpr int kChordContraction = 16;
+
+// How a march closes its sub-steps.
+enum class NewtonKind : unsigned char {
+  full,   // a fresh Jacobian every iteration (quadratic convergence)
+  chord,  // one factorisation reused while it converges fast (chord_newton)
+};
+
+struct MarchPolicy {
+  int step_mm;  // longest sub-step, in travel or rack (>= 1)
+  NewtonKind newton;
+};
+
+// The simulator's: short sub-steps, full Newton.
+constexpr MarchPolicy kExactMarch = {kMarchStepMm, NewtonKind::full};
 
 enum class SolveStatus : unsigned char {
   ok,
@@ -51,13 +74,14 @@ constexpr void apply_step(Pose<T>& p, const T (&dx)[kUnknowns]) {
   }
 }
 
-// Sub-steps needed so that no sub-step exceeds kMarchStepMm in either input.
+// Sub-steps needed so that no sub-step exceeds step_mm in either input.
 template <typename T>
-constexpr int substeps_for(const Target<T>& from, const Target<T>& to) {
+constexpr int substeps_for(const Target<T>& from, const Target<T>& to,
+                           int step_mm = kMarchStepMm) {
   const T dt = Math<T>::abs(to.travel - from.travel);
   const T dr = Math<T>::abs(to.rack - from.rack);
   const T span = dt > dr ? dt : dr;
-  const T step = Math<T>::from_int(kMarchStepMm);
+  const T step = Math<T>::from_int(step_mm);
   int n = 1;
   while (n < kMaxSubsteps && span > Math<T>::from_int(n) * step) ++n;
   return n;
@@ -97,12 +121,75 @@ constexpr int newton(const Linkage<T>& k, Pose<T>& pose, const Target<T>& t,
   return -1;
 }
 
-// Marches `pose`, solved at `from`, to `to`. On failure `pose` holds the
-// last solved sub-step and the report says which target that was.
+// The chord method (modified Newton): Newton's method that factors the
+// Jacobian once, at the start, and keeps solving with that factorisation
+// while each step shrinks the worst residual at least kChordContraction
+// times over. A step that does less is retried from where it started with
+// a freshly factored Jacobian, i.e. as an ordinary Newton step (from where
+// it ended instead, when it still got the residual below where it started
+// that step: a fresh factorisation there is at least as good). Same
+// contract, tolerance and bound as newton(): at most kMaxNewtonIterations
+// iterations, each at most one residual evaluation, one factorisation and
+// one solve. Cheap when the start is close (a solve costs a fraction of a
+// factorisation); for a far start it falls back to Newton step by step.
+template <typename T>
+constexpr int chord_newton(const Linkage<T>& k, Pose<T>& pose, const Target<T>& t,
+                           SolveStatus& status) {
+  T r[kUnknowns] = {};
+  T dx[kUnknowns] = {};
+  LuFactors<T, kUnknowns> f = {};
+  const T tol = Math<T>::newton_tolerance();
+  const T contraction = Math<T>::from_int(kChordContraction);
+  bool factored_here = false;  // f was factored at the start of the last step
+  Pose<T> before = pose;       // where the last step started, and its residuals
+  T before_r[kUnknowns] = {};
+  T before_worst = Math<T>::from_int(0);
+  for (int it = 0; it < kMaxNewtonIterations; ++it) {
+    residuals(k, pose, t, r);
+    T worst = detail::max_abs(r);
+    if (worst <= tol) {
+      status = SolveStatus::ok;
+      return it;
+    }
+    const bool stalled = it > 0 && !factored_here && worst * contraction > before_worst;
+    if (it == 0 || stalled) {
+      if (stalled && !(worst < before_worst)) {  // the step did not help: undo it
+        pose = before;
+        for (int i = 0; i < kUnknowns; ++i) r[i] = before_r[i];
+        worst = before_worst;
+      }
+      jacobian(k, pose, t.rack, f.lu);
+      if (!lu_factor(f)) {
+        status = SolveStatus::singular;
+        return -1;
+      }
+      factored_here = true;
+    } else {
+      factored_here = false;
+    }
+    before = pose;
+    for (int i = 0; i < kUnknowns; ++i) before_r[i] = r[i];
+    before_worst = worst;
+    lu_solve(f, r, dx);
+    detail::apply_step(pose, dx);
+  }
+  residuals(k, pose, t, r);
+  if (detail::max_abs(r) <= tol) {
+    status = SolveStatus::ok;
+    return kMaxNewtonIterations;
+  }
+  status = SolveStatus::not_converged;
+  return -1;
+}
+
+// Marches `pose`, solved at `from`, to `to`, as `policy` says. On failure
+// `pose` holds the last solved sub-step and the report says which target
+// that was.
 template <typename T>
 constexpr SolveReport<T> march(const Linkage<T>& k, Pose<T>& pose,
-                               const Target<T>& from, const Target<T>& to) {
-  const int n = detail::substeps_for(from, to);
+                               const Target<T>& from, const Target<T>& to,
+                               const MarchPolicy& policy = kExactMarch) {
+  const int n = detail::substeps_for(from, to, policy.step_mm);
   const T steps = Math<T>::from_int(n);
   SolveReport<T> report = {SolveStatus::ok, 0, n, from};
   for (int i = 1; i <= n; ++i) {
@@ -111,7 +198,8 @@ constexpr SolveReport<T> march(const Linkage<T>& k, Pose<T>& pose,
                          i == n ? to.rack : from.rack + f * (to.rack - from.rack)};
     Pose<T> trial = pose;
     SolveStatus status = SolveStatus::ok;
-    const int used = newton(k, trial, t, status);
+    const int used = policy.newton == NewtonKind::chord ? chord_newton(k, trial, t, status)
+                                                       : newton(k, trial, t, status);
     if (used < 0) {
       report.status = status;
       report.substeps = i;

@@ -158,8 +158,10 @@ struct GridResult {
   int worst_iterations_per_substep = 0;
 };
 
-// Every target of the grid solved from design, as a fresh call would.
-GridResult check_grid(const Corner& c, int rack_steps) {
+// Every target of the grid solved from design, as a fresh call would (with
+// the simulator's march policy unless told otherwise).
+GridResult check_grid(const Corner& c, int rack_steps,
+                      const kingpin::MarchPolicy& policy = kingpin::kExactMarch) {
   GridResult res;
   const oracle::ExactOracle o(c.g);
   const int travel_steps = 24;  // -60..60 by 5
@@ -170,7 +172,7 @@ GridResult check_grid(const Corner& c, int rack_steps) {
       kingpin::Pose<Fixed> pose = kingpin::design_pose(c.kf);
       const kingpin::Target<Fixed> to = {to_fixed(travel), to_fixed(rack)};
       const kingpin::SolveReport<Fixed> r =
-          kingpin::march(c.kf, pose, kingpin::Target<Fixed>{Fixed(), Fixed()}, to);
+          kingpin::march(c.kf, pose, kingpin::Target<Fixed>{Fixed(), Fixed()}, to, policy);
       if (r.status != kingpin::SolveStatus::ok) FAIL(where("fixed solve failed", travel, rack).c_str());
       CHECK(r.iterations <= r.substeps * kingpin::kMaxNewtonIterations);
       const int per = (r.iterations + r.substeps - 1) / r.substeps;
@@ -232,6 +234,52 @@ TEST(FixedSolver, FsRearExampleTravelMatchesDoubleAndOracle) {
 TEST(FixedSolver, RoadFrontExampleGridMatchesDoubleAndOracle) {
   const Corner c = corner_of(example("road_front.toml"));
   report("road_front.toml", check_grid(c, 16));
+}
+
+// The table build's policy (chord Newton, sub-steps up to 8 mm) is held to
+// the same references and budgets as the simulator's.
+TEST(FixedSolver, TablePolicyGridMatchesDoubleAndOracle) {
+  const kingpin::MarchPolicy table = {8, kingpin::NewtonKind::chord};
+  report("fs_front, table policy", check_grid(corner_of(geometries::fs_front()), 16, table));
+  report("road_front.toml, table policy",
+         check_grid(corner_of(example("road_front.toml")), 16, table));
+}
+
+// Chord Newton stops only at the same tolerance as Newton: from each
+// solved neighbour 2.5 mm and 5 mm away, its pose's residuals are within
+// newton_tolerance(), and it lands within a few quanta of Newton's pose.
+TEST(FixedSolver, ChordNewtonConvergesToNewtonsTolerance) {
+  const Corner c = corner_of(geometries::fs_front());
+  const Fixed tol = kingpin::Math<Fixed>::newton_tolerance();
+  double worst_gap = 0.0;
+  for (int j = 0; j <= 8; ++j)
+    for (int i = 0; i <= 12; ++i) {
+      const double travel = -60.0 + 10.0 * i, rack = -20.0 + 5.0 * j;
+      const kingpin::Target<Fixed> from = {to_fixed(travel), to_fixed(rack)};
+      kingpin::Pose<Fixed> start = kingpin::design_pose(c.kf);
+      CHECK(kingpin::march(c.kf, start, kingpin::Target<Fixed>{Fixed(), Fixed()}, from).status ==
+            kingpin::SolveStatus::ok);
+      const kingpin::Target<Fixed> tos[] = {{to_fixed(travel + 5.0), from.rack},
+                                            {from.travel, to_fixed(rack + 2.5)}};
+      for (const kingpin::Target<Fixed>& to : tos) {
+        kingpin::Pose<Fixed> chord = start, full = start;
+        kingpin::SolveStatus sc = kingpin::SolveStatus::singular, sf = sc;
+        const int ic = kingpin::chord_newton(c.kf, chord, to, sc);
+        const int in = kingpin::newton(c.kf, full, to, sf);
+        CHECK(sc == kingpin::SolveStatus::ok && sf == kingpin::SolveStatus::ok);
+        CHECK(ic >= 1 && ic <= kingpin::kMaxNewtonIterations && in >= 1);
+        Fixed r[kingpin::kUnknowns];
+        kingpin::residuals(c.kf, chord, to, r);
+        for (const Fixed& v : r) CHECK(kingpin::Math<Fixed>::abs(v) <= tol);
+        const kingpin::Pose<double> a = fixed_helpers::to_double(chord);
+        const kingpin::Pose<double> b = fixed_helpers::to_double(full);
+        worst_gap = fmax(worst_gap, fmax(geometries::distance(a.ubj, b.ubj),
+                                         fmax(geometries::distance(a.lbj, b.lbj),
+                                              geometries::distance(a.tro, b.tro))));
+      }
+    }
+  CHECK(worst_gap <= 2e-6);  // mm: about 30 quanta
+  UT_PRINT(("chord vs full Newton: worst joint gap " + std::to_string(worst_gap) + " mm").c_str());
 }
 
 // Each sub-step of a walk in single sub-steps (<= 2 mm) converges within

@@ -118,3 +118,96 @@ TEST(KinematicsMarch, UnreachableRack) {
   CHECK(r.status != SolveStatus::ok);
   CHECK(oracle::ExactOracle(g).solve(0.0, r.reached.rack).solved);
 }
+
+// The chord method against Newton's, in double: from a solved neighbour it
+// reaches the same pose, to the exact engine's tolerance, and that is the
+// oracle's pose.
+TEST(KinematicsMarch, ChordNewtonAgreesWithNewtonAndTheOracle) {
+  const oracle::ExactOracle o(g);
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 6; ++i) {
+      const double travel = -60.0 + 20.0 * i, rack = -20.0 + 10.0 * j;
+      Pose<double> start = kingpin::design_pose(k);
+      const Target<double> from = {travel, rack};
+      CHECK(kingpin::march(k, start, Target<double>{0.0, 0.0}, from).status == SolveStatus::ok);
+      const Target<double> to = {travel + 5.0, rack + 2.5};
+      Pose<double> chord = start, full = start;
+      SolveStatus sc = SolveStatus::singular, sf = sc;
+      const int used = kingpin::chord_newton(k, chord, to, sc);
+      CHECK(sc == SolveStatus::ok);
+      CHECK(used >= 1 && used <= kingpin::kMaxNewtonIterations);
+      CHECK(kingpin::newton(k, full, to, sf) >= 0);
+      double r[kingpin::kUnknowns];
+      kingpin::residuals(k, chord, to, r);
+      for (double v : r) CHECK(std::fabs(v) <= kingpin::Math<double>::newton_tolerance());
+      CHECK(pose_gap(chord, full) <= 1e-9);
+      const oracle::Solution s = o.solve(to.travel, to.rack);
+      CHECK(s.solved);
+      CHECK(geometries::distance(s.pose.ubj, chord.ubj) <= 1e-9);
+      CHECK(geometries::distance(s.pose.tro, chord.tro) <= 1e-9);
+    }
+}
+
+// From far away (design to anywhere in the range in one call) the chord
+// method refactors where its steps slow down and still converges within
+// the bound, wherever Newton's method does. With one factorisation kept
+// throughout it would not (checked here: the cases are not easy ones).
+TEST(KinematicsMarch, ChordNewtonFromAFarStart) {
+  const oracle::ExactOracle o(g);
+  int one_factorisation_fails = 0;
+  for (double travel : {-60.0, -30.0, 10.0, 30.0, 60.0})
+    for (double rack : {0.0, 10.0, 20.0}) {
+      const Target<double> t = {travel, rack};
+      Pose<double> pose = kingpin::design_pose(k), full = pose;
+      SolveStatus status = SolveStatus::singular;
+      CHECK(kingpin::newton(k, full, t, status) >= 0);
+      const int used = kingpin::chord_newton(k, pose, t, status);
+      CHECK(status == SolveStatus::ok);
+      CHECK(used >= 1 && used <= kingpin::kMaxNewtonIterations);
+      const oracle::Solution s = o.solve(travel, rack);
+      CHECK(s.solved);
+      CHECK(geometries::distance(s.pose.lbj, pose.lbj) <= 1e-9);
+      CHECK(geometries::distance(s.pose.tro, pose.tro) <= 1e-9);
+      // The same steps with the design factorisation kept throughout.
+      kingpin::LuFactors<double, kingpin::kUnknowns> f{};
+      Pose<double> kept = kingpin::design_pose(k);
+      kingpin::jacobian(k, kept, rack, f.lu);
+      CHECK(kingpin::lu_factor(f));
+      double r[kingpin::kUnknowns], dx[kingpin::kUnknowns];
+      bool converged = false;
+      for (int it = 0; it <= kingpin::kMaxNewtonIterations && !converged; ++it) {
+        kingpin::residuals(k, kept, t, r);
+        converged = kingpin::detail::max_abs(r) <= kingpin::Math<double>::newton_tolerance();
+        if (converged || it == kingpin::kMaxNewtonIterations) break;
+        kingpin::lu_solve(f, r, dx);
+        kingpin::detail::apply_step(kept, dx);
+      }
+      if (!converged) ++one_factorisation_fails;
+    }
+  CHECK(one_factorisation_fails > 0);
+}
+
+// Out of reach, the chord method fails as Newton's does, never reporting ok.
+TEST(KinematicsMarch, ChordNewtonReportsUnreachable) {
+  const Target<double> far[] = {{400.0, 0.0}, {-400.0, 0.0}, {0.0, 400.0}};
+  for (const Target<double>& t : far) {
+    Pose<double> pose = kingpin::design_pose(k);
+    SolveStatus status = SolveStatus::ok;
+    CHECK_EQUAL(-1, kingpin::chord_newton(k, pose, t, status));
+    CHECK(status != SolveStatus::ok);
+    CHECK_FALSE(oracle::ExactOracle(g).solve(t.travel, t.rack).solved);
+  }
+}
+
+// A march policy of longer chord sub-steps cuts the path into fewer of
+// them and ends at the same pose.
+TEST(KinematicsMarch, LongChordSubstepsReachTheSamePose) {
+  const Target<double> design = {0.0, 0.0}, end = {50.0, 12.0};
+  Pose<double> exact = kingpin::design_pose(k), chord = exact;
+  check_report(kingpin::march(k, exact, design, end));
+  const SolveReport<double> r =
+      kingpin::march(k, chord, design, end, kingpin::MarchPolicy{8, kingpin::NewtonKind::chord});
+  check_report(r);
+  LONGS_EQUAL(7, r.substeps);  // 50 mm in sub-steps of at most 8 mm
+  CHECK(pose_gap(exact, chord) <= 1e-9);
+}

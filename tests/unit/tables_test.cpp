@@ -322,6 +322,46 @@ TEST(Tables, ExtremeInputsAreClamped) {
              "extreme rear input");
 }
 
+// A node's cheap first try may fail (here: a guess with the ball joints
+// coincident, where the Jacobian is singular); the exact march from the
+// neighbour then solves it, to the oracle's pose.
+TEST(Tables, NodeFallsBackToTheExactMarch) {
+  const CornerGeometry<double> g = geometries::fs_front();
+  const Linkage<Fixed> k = fixed_linkage(g);
+  const kingpin::Target<Fixed> from = {to_fixed(20.0), to_fixed(5.0)};
+  const kingpin::Target<Fixed> at = {to_fixed(25.0), to_fixed(5.0)};
+  kingpin::Pose<Fixed> pose = kingpin::design_pose(k);
+  CHECK(kingpin::march(k, pose, kingpin::Target<Fixed>{Fixed(), Fixed()}, from).status ==
+        kingpin::SolveStatus::ok);
+  kingpin::Pose<Fixed> bad = pose;
+  bad.ubj = bad.lbj;
+  kingpin::Pose<Fixed> alone = bad;
+  kingpin::SolveStatus status = kingpin::SolveStatus::ok;
+  LONGS_EQUAL(-1, kingpin::chord_newton(k, alone, at, status));  // the first try fails
+  CHECK(status == kingpin::SolveStatus::singular);
+  const oracle::Solution s = oracle::ExactOracle(g).solve(25.0, 5.0);
+  CHECK(s.solved);
+  CHECK(tables::march_to_node(k, pose, bad, from, at));
+  const kingpin::Pose<double> p = fixed_helpers::to_double(pose);
+  CHECK(geometries::distance(p.ubj, s.pose.ubj) <= 1e-4);
+  CHECK(geometries::distance(p.lbj, s.pose.lbj) <= 1e-4);
+  CHECK(geometries::distance(p.tro, s.pose.tro) <= 1e-4);
+}
+
+// A node out of reach: false, and the pose is left where it was.
+TEST(Tables, NodeOutOfReachLeavesThePose) {
+  const Linkage<Fixed> k = fixed_linkage(geometries::fs_front());
+  kingpin::Pose<Fixed> pose = kingpin::design_pose(k);
+  const kingpin::Pose<Fixed> before = pose;
+  const kingpin::Target<Fixed> from = {Fixed(), Fixed()};
+  CHECK_FALSE(tables::march_to_node(k, pose, pose, from, {to_fixed(400.0), Fixed()}));
+  CHECK_FALSE(tables::march_to_node(k, pose, pose, from, {to_fixed(6.0), to_fixed(400.0)}));
+  auto same = [](const kingpin::Vec3<Fixed>& a, const kingpin::Vec3<Fixed>& b) {
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+  };
+  CHECK(same(pose.ubj, before.ubj) && same(pose.lbj, before.lbj) && same(pose.tro, before.tro));
+}
+
 TEST(Tables, BadDomain) {
   const Linkage<Fixed> k = fixed_linkage(geometries::fs_front());
   static tables::CornerTables t{};
