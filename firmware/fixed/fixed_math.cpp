@@ -90,7 +90,18 @@ Fixed atan2_deg(Fixed yf, Fixed xf) {
     }
   }
   // Scale so max(|x|, |y|) lies in [2^59, 2^60): full precision, and the
-  // CORDIC gain (1.65) times sqrt(2) still fits 63 bits.
+  // CORDIC gain (1.65) times sqrt(2) still fits 63 bits. One shift by the
+  // distance of the larger's top bit from bit 59 does it, or nearly (a
+  // negative value floors away from zero, so one more right shift may be
+  // due); the loops finish the job, exactly as shifting one bit at a time.
+  const int top = bit_length(magnitude(x) > magnitude(y) ? magnitude(x) : magnitude(y));
+  if (top < 60) {
+    x = static_cast<int64_t>(static_cast<uint64_t>(x) << (60 - top));
+    y = static_cast<int64_t>(static_cast<uint64_t>(y) << (60 - top));
+  } else if (top > 60) {
+    x = asr(x, top - 60);
+    y = asr(y, top - 60);
+  }
   for (int i = 0; i < 62 && magnitude(x) < (uint64_t{1} << 59) && magnitude(y) < (uint64_t{1} << 59); ++i) {
     x = static_cast<int64_t>(static_cast<uint64_t>(x) << 1);
     y = static_cast<int64_t>(static_cast<uint64_t>(y) << 1);

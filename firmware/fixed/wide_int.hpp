@@ -58,14 +58,50 @@ constexpr uint64_t div_wide(U128 n, uint64_t d, uint64_t& remainder, bool& overf
   return q;
 }
 
-// floor(sqrt(n)), bit by bit over 64 result bits.
+// The number of significant bits of v: 0 for 0, 64 for v >= 2^63.
+// A fixed six-step binary search (no loop, no compiler builtin).
+constexpr int bit_length(uint64_t v) {
+  int n = 0;
+  for (int half = 32; half >= 1; half /= 2) {
+    if ((v >> half) != 0) {
+      v >>= half;
+      n += half;
+    }
+  }
+  return n + (v != 0 ? 1 : 0);
+}
+
+constexpr int bit_length(U128 v) { return v.hi != 0 ? 64 + bit_length(v.hi) : bit_length(v.lo); }
+
+// Two bits of n, those at 2 pair + 1 and 2 pair.
+constexpr uint64_t bit_pair(U128 n, int pair) {
+  return pair >= 32 ? (n.hi >> (2 * (pair - 32))) & 3u : (n.lo >> (2 * pair)) & 3u;
+}
+
+// floor(sqrt(n)), bit by bit, from n's highest non-zero pair of bits (the
+// pairs above it leave root and remainder zero). While the root stays
+// below 2^62 (n < 2^124: every use in the core) the remainder and the trial
+// subtrahend fit 64 bits; above that they take 128.
 constexpr uint64_t isqrt_wide(U128 n) {
+  const int top = (bit_length(n) - 1) / 2;  // -1 for n = 0: no pairs
   uint64_t root = 0;
-  U128 rem = {0, 0};  // n - root^2 of the bits consumed so far
-  for (int pair = 63; pair >= 0; --pair) {
+  if (n.hi < (uint64_t{1} << 60)) {
+    uint64_t rem = 0;  // n - root^2 of the bits consumed so far, < 2 root + 1
+    for (int pair = top; pair >= 0; --pair) {
+      rem = (rem << 2) | bit_pair(n, pair);
+      const uint64_t trial = (root << 2) | 1u;
+      root <<= 1;
+      if (rem >= trial) {
+        rem -= trial;
+        root |= 1u;
+      }
+    }
+    return root;
+  }
+  U128 rem = {0, 0};
+  for (int pair = top; pair >= 0; --pair) {
     // Bring down the next two bits of n.
-    const uint64_t two = pair >= 32 ? (n.hi >> (2 * (pair - 32))) & 3u
-                                    : (n.lo >> (2 * pair)) & 3u;
+    const uint64_t two = bit_pair(n, pair);
     rem = {(rem.hi << 2) | (rem.lo >> 62), (rem.lo << 2) | two};
     // Trial subtrahend 4 root + 1 (fits 66 bits: root < 2^64).
     const U128 trial = {root >> 62, (root << 2) | 1u};

@@ -88,6 +88,17 @@ constexpr Vec3<T> body_point(const BodyCoefficients<T>& c, const Vec3<T>& u,
   return c.along_u * b.u + c.along_v * b.v + c.along_w * b.w;
 }
 
+// body_point(c, u, v).y alone, from the same products (the same value, for
+// a third of the work): the wheel-centre height residual needs no more.
+template <typename T>
+constexpr T body_point_height(const BodyCoefficients<T>& c, const Vec3<T>& u,
+                              const Vec3<T>& v) {
+  const T bu_x = c.scale_u * u.x, bu_y = c.scale_u * u.y, bu_z = c.scale_u * u.z;
+  const T bv_x = c.scale_v * v.x, bv_y = c.scale_v * v.y, bv_z = c.scale_v * v.z;
+  const T bw_y = c.scale_w * (bu_z * bv_x - bu_x * bv_z);
+  return c.along_u * bu_y + c.along_v * bv_y + c.along_w * bw_y;
+}
+
 // The change of body_point() for a change du of u and dv of v (its
 // derivative, exact since body_point is bilinear in u and v at first order).
 template <typename T>

@@ -146,8 +146,8 @@ constexpr void residuals(const Linkage<T>& k, const Pose<T>& p,
     r[i] = detail::distance_residual(detail::residual_vector(k, p, i, t.rack),
                                      k.length_sq[i], k.inv_length[i]);
   }
-  r[8] = wheel_centre_of(k, p).y -
-         (k.geometry.points.wheel_centre.y + t.travel);
+  const T wheel_centre_y = p.lbj.y + body_point_height(k.wheel_centre, p.ubj - p.lbj, p.tro - p.lbj);
+  r[8] = wheel_centre_y - (k.geometry.points.wheel_centre.y + t.travel);
 }
 
 // Jacobian dr/dx at pose p (rows: residuals, columns: UBJ xyz, LBJ xyz, TRO xyz).

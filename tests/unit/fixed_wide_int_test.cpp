@@ -202,6 +202,58 @@ TEST(FixedWideInt, IsqrtWideEdges) {
   }
 }
 
+// isqrt_wide keeps its remainder in 64 bits below n = 2^124 (a root below
+// 2^62) and in 128 above: both sides of that boundary, and roots there.
+TEST(FixedWideInt, IsqrtWideAtItsPathBoundary) {
+  const Uint128 b = static_cast<Uint128>(1) << 124;
+  for (Uint128 d = 0; d <= 3; ++d) {
+    check_isqrt(b - 1 - d);
+    check_isqrt(b + d);
+  }
+  const uint64_t roots[] = {(uint64_t{1} << 62) - 2, (uint64_t{1} << 62) - 1, uint64_t{1} << 62,
+                            (uint64_t{1} << 62) + 1};
+  for (uint64_t r : roots) {
+    const Uint128 sq = static_cast<Uint128>(r) * r;
+    CHECK(kingpin::fixed::isqrt_wide(from_u128(sq)) == r);
+    check_isqrt(sq - 1);
+    check_isqrt(sq + 2 * static_cast<Uint128>(r));
+  }
+  Rng rng(0x5EED0006);
+  const int n = fixed_helpers::samples(20000);
+  for (int i = 0; i < n; ++i) {
+    const uint64_t hi = (uint64_t{1} << 59) + (rng.next() >> 3);  // [2^59, 2^61 + 2^59)
+    check_isqrt((static_cast<Uint128>(hi) << 64) | rng.next());
+  }
+}
+
+// bit_length against counting the shifts to zero, for every power of two,
+// its neighbours and random values, in 64 and 128 bits.
+TEST(FixedWideInt, BitLength) {
+  auto reference = [](Uint128 v) {
+    int n = 0;
+    while (v != 0) {
+      v >>= 1;
+      ++n;
+    }
+    return n;
+  };
+  auto check = [&](Uint128 v) {
+    LONGS_EQUAL(reference(v), kingpin::fixed::bit_length(from_u128(v)));
+    if ((v >> 64) == 0)
+      LONGS_EQUAL(reference(v), kingpin::fixed::bit_length(static_cast<uint64_t>(v)));
+  };
+  check(0);
+  for (int b = 0; b < 128; ++b) {
+    const Uint128 p = static_cast<Uint128>(1) << b;
+    check(p);
+    check(p - 1);
+    check(p + 1);
+  }
+  check(~static_cast<Uint128>(0));
+  Rng rng(0x5EED0007);
+  for (int i = 0; i < 10000; ++i) check(random128(rng) >> (rng.next() % 128));
+}
+
 TEST(FixedWideInt, IsqrtWideRandom) {
   Rng rng(0x5EED0005);
   const int n = fixed_helpers::samples(100000);

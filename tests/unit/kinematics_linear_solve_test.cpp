@@ -216,9 +216,10 @@ TEST(KinematicsLinearSolve, ParallelBasisIsRefused) {
   CHECK_FALSE(kingpin::body_coefficients<double>({1, 0, 0}, {1, 1e-3, 0}, {1, 0, 0}, 1e-5, c));
 }
 
-// The wheel-centre height row of the Jacobian: body_point_height_gradient()
-// against body_point_change() along each unit direction (to the bit, in
-// both number types) and against a central difference of body_point().
+// The wheel-centre height and its row of the Jacobian: body_point_height()
+// against body_point().y, body_point_height_gradient() against
+// body_point_change() along each unit direction (to the bit, in both
+// number types) and against a central difference of body_point().
 TEST(KinematicsLinearSolve, BodyPointHeightGradient) {
   Rng rng(0x501BE004);
   for (int i = 0; i < 200; ++i) {
@@ -234,6 +235,7 @@ TEST(KinematicsLinearSolve, BodyPointHeightGradient) {
       continue;
     const Vec3<double> none = {0, 0, 0};
     const Vec3<double> axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    CHECK(kingpin::body_point_height(c, u, v) == kingpin::body_point(c, u, v).y);
     Vec3<double> du{}, dv{};
     kingpin::body_point_height_gradient(c, u, v, du, dv);
     const double gu[3] = {du.x, du.y, du.z}, gv[3] = {dv.x, dv.y, dv.z};
@@ -256,6 +258,7 @@ TEST(KinematicsLinearSolve, BodyPointHeightGradient) {
     const BodyCoefficients<Fixed> cf = {fixed_of(c.scale_u), fixed_of(c.scale_v), fixed_of(c.scale_w),
                                         fixed_of(c.along_u), fixed_of(c.along_v), fixed_of(c.along_w)};
     const Vec3<Fixed> uf = fx(u), vf = fx(v), nf = fx(none);
+    CHECK(kingpin::body_point_height(cf, uf, vf) == kingpin::body_point(cf, uf, vf).y);
     Vec3<Fixed> duf{}, dvf{};
     kingpin::body_point_height_gradient(cf, uf, vf, duf, dvf);
     const Fixed guf[3] = {duf.x, duf.y, duf.z}, gvf[3] = {dvf.x, dvf.y, dvf.z};
