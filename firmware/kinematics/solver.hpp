@@ -96,7 +96,7 @@ template <typename T>
 constexpr int newton(const Linkage<T>& k, Pose<T>& pose, const Target<T>& t,
                      SolveStatus& status) {
   T r[kUnknowns] = {};
-  T jac[kUnknowns][kUnknowns] = {};
+  LuFactors<T, kUnknowns> f = {};  // the Jacobian, factored in place
   T dx[kUnknowns] = {};
   const T tol = Math<T>::newton_tolerance();
   for (int it = 0; it < kMaxNewtonIterations; ++it) {
@@ -105,11 +105,12 @@ constexpr int newton(const Linkage<T>& k, Pose<T>& pose, const Target<T>& t,
       status = SolveStatus::ok;
       return it;
     }
-    jacobian(k, pose, t.rack, jac);
-    if (!solve_linear(jac, r, dx)) {
+    jacobian(k, pose, t.rack, f.lu);
+    if (!lu_factor(f)) {
       status = SolveStatus::singular;
       return -1;
     }
+    lu_solve(f, r, dx);
     detail::apply_step(pose, dx);
   }
   residuals(k, pose, t, r);

@@ -8,10 +8,12 @@
 #include "can/messages.hpp"
 #include "fixed/fixed_math.hpp"
 #include "golden.hpp"
+#include "kinematics/characteristics.hpp"
 #include "kinematics/make_linkage.hpp"
 #include "kinematics/solver.hpp"
 #include "module/configure.hpp"
 #include "module/module.hpp"
+#include "tables/build_tables.hpp"
 #include "tables/corner_tables.hpp"
 
 namespace {
@@ -40,12 +42,110 @@ void print(const char* label, uint64_t value) {
 }
 
 kingpin::tables::CornerTables g_tables;
+volatile int64_t g_sink;  // keeps the breakdown's results alive
 
 struct NullBus : kingpin::module::FrameSink, kingpin::module::Clock {
   bool send(const kingpin::can::CanFrame&) override { return true; }
   uint64_t now_us() const override { return now; }
   uint64_t now = 0;
 };
+
+// Where a table build's instructions go: the arithmetic it is made of and
+// the pieces of one node (a node = one chord-Newton solve from the
+// extrapolated pose + one alignment). Per-call averages; the operand mix
+// of the arithmetic is the solver's (millimetre-sized and unit-sized
+// values), read through volatiles so nothing folds away.
+template <typename Count>
+void breakdown(const kingpin::Linkage<F>& k, Count instructions) {
+  static volatile int64_t in[16];
+  const int64_t vals[16] = {123456789,      -98765432,  5000000000LL,    -7696581394432LL,
+                            16777216,       2000000000, -3000000000LL,   11111111111LL,
+                            8388608,        -1,         77777777,        4444444444LL,
+                            -555555555,     999999999999LL, 3,           -16777216};
+  for (int i = 0; i < 16; ++i) in[i] = vals[i];
+  constexpr uint32_t kN = 1000;
+  auto a = [](uint32_t i) { return F::from_raw(in[i & 15]); };
+  auto b = [](uint32_t i) { return F::from_raw(in[(i + 5) & 15]); };
+  uint32_t t0 = ticks();
+  for (uint32_t i = 0; i < kN; ++i) g_sink = in[i & 15] + in[(i + 5) & 15];
+  const uint64_t loop = instructions(t0, kN);  // the loop and its volatile reads
+  auto per_call = [&](const char* label, uint32_t start) {
+    print(label, instructions(start, kN) - loop);
+  };
+  t0 = ticks();
+  for (uint32_t i = 0; i < kN; ++i) g_sink = (a(i) * b(i)).raw();
+  per_call("per_call_mul", t0);
+  t0 = ticks();
+  for (uint32_t i = 0; i < kN; ++i) g_sink = (F::from_raw(in[i & 15] >> 8) * F::from_raw(in[(i + 5) & 15] >> 8)).raw();
+  per_call("per_call_mul_below_256", t0);  // both magnitudes below 2^32 raw: one 32x32 product
+  t0 = ticks();
+  for (uint32_t i = 0; i < kN; ++i) g_sink = (a(i) - b(i)).raw();
+  per_call("per_call_sub", t0);
+  t0 = ticks();
+  for (uint32_t i = 0; i < kN; ++i) g_sink = (a(i) / b(i)).raw();
+  per_call("per_call_div", t0);
+  t0 = ticks();
+  for (uint32_t i = 0; i < kN; ++i) g_sink = half(a(i)).raw();
+  per_call("per_call_half", t0);
+  t0 = ticks();
+  for (uint32_t i = 0; i < kN; ++i) g_sink = kingpin::fixed::sqrt(a(i)).raw();
+  per_call("per_call_sqrt", t0);
+  t0 = ticks();
+  for (uint32_t i = 0; i < kN; ++i) g_sink = kingpin::fixed::atan2_deg(a(i), b(i)).raw();
+  per_call("per_call_atan2", t0);
+  t0 = ticks();
+  for (uint32_t i = 0; i < kN; ++i) g_sink = kingpin::fixed::asin_deg(F::from_raw(in[i & 15] >> 20)).raw();
+  per_call("per_call_asin", t0);
+
+  // The pieces of a node, at a pose solved at travel 20, rack 5, the next
+  // node 2.5 mm of rack away; each repeated kM times.
+  kingpin::Pose<F> p = kingpin::design_pose(k);
+  kingpin::march(k, p, {F(), F()}, {F::from_int(20), F::from_int(5)});
+  const kingpin::Target<F> t = {F::from_int(20), F::from_ratio(15, 2)};
+  constexpr uint32_t kM = 20;
+  F r[kingpin::kUnknowns] = {};
+  F dx[kingpin::kUnknowns] = {};
+  kingpin::LuFactors<F, kingpin::kUnknowns> f = {};
+  t0 = ticks();
+  for (uint32_t i = 0; i < kM; ++i) kingpin::residuals(k, p, t, r);
+  print("per_call_residuals", instructions(t0, kM));
+  t0 = ticks();
+  for (uint32_t i = 0; i < kM; ++i) kingpin::jacobian(k, p, t.rack, f.lu);
+  print("per_call_jacobian", instructions(t0, kM));
+  uint64_t factor = 0, solve = 0;
+  for (uint32_t i = 0; i < kM; ++i) {
+    kingpin::jacobian(k, p, t.rack, f.lu);
+    kingpin::residuals(k, p, t, r);
+    t0 = ticks();
+    kingpin::lu_factor(f);
+    factor += instructions(t0, 1);
+    t0 = ticks();
+    kingpin::lu_solve(f, r, dx);
+    solve += instructions(t0, 1);
+  }
+  print("per_call_lu_factor", factor / kM);
+  print("per_call_lu_solve", solve / kM);
+  t0 = ticks();
+  for (uint32_t i = 0; i < kM; ++i) g_sink = kingpin::alignment(k, p).toe_deg.raw();
+  print("per_call_alignment", instructions(t0, kM));
+  // One node as the build solves it: from the pose extrapolated (linearly)
+  // from two nodes 2.5 mm apart.
+  kingpin::Pose<F> prev = kingpin::design_pose(k);
+  kingpin::march(k, prev, {F(), F()}, {F::from_int(20), F::from_ratio(5, 2)});
+  kingpin::Pose<F> guess = p;
+  kingpin::Vec3<F>* const g_pts[3] = {&guess.ubj, &guess.lbj, &guess.tro};
+  const kingpin::Vec3<F>* const now_pts[3] = {&p.ubj, &p.lbj, &p.tro};
+  const kingpin::Vec3<F>* const prev_pts[3] = {&prev.ubj, &prev.lbj, &prev.tro};
+  for (int q = 0; q < 3; ++q) *g_pts[q] = *now_pts[q] + (*now_pts[q] - *prev_pts[q]);
+  uint64_t node = 0;
+  for (uint32_t i = 0; i < kM; ++i) {
+    kingpin::Pose<F> pose = p;
+    t0 = ticks();
+    kingpin::tables::march_to_node(k, pose, guess, {F::from_int(20), F::from_int(5)}, t);
+    node += instructions(t0, 1);
+  }
+  print("per_node_solve", node / kM);
+}
 
 }  // namespace
 
@@ -83,6 +183,8 @@ int golden::run() {
     kingpin::march(k, q, {F(), F()}, {F::from_int(60), F::from_int(20)});
     print("fixed_solve_cold_60mm_20mm", instructions(t0, 1));
   }
+
+  breakdown(k, instructions);
 
   constexpr uint32_t kReps = 1000;
   volatile int32_t sink = 0;
