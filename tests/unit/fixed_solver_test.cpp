@@ -283,7 +283,7 @@ TEST(FixedSolver, ChordNewtonConvergesToNewtonsTolerance) {
 }
 
 // Each sub-step of a walk in single sub-steps (<= 2 mm) converges within
-// the bound, the solver warm-started as the table builder uses it.
+// the bound, the solver warm-started from its neighbour as a sweep uses it.
 TEST(FixedSolver, WalkConvergesWithinTheIterationBound) {
   const Corner c = corner_of(geometries::fs_front());
   kingpin::Pose<Fixed> pose = kingpin::design_pose(c.kf);
