@@ -21,7 +21,7 @@ constexpr int32_t kDesignCamberRaw = -1000;
 constexpr int32_t kDesignToeRaw = 0;
 
 int32_t abs32(int32_t v) { return v < 0 ? -v : v; }
-bool bit(const CanFrame& f, int n) { return ((f.data[n / 8] >> (n % 8)) & 1u) != 0; }
+bool bit(const CanFrame& f, int n) { return ((f.data[n / 8] >> (n % 8)) & 1) != 0; }
 int32_t int16_at(const CanFrame& f, int byte) {
   return static_cast<int16_t>(static_cast<uint16_t>(f.data[byte] | f.data[byte + 1] << 8));
 }
