@@ -87,6 +87,21 @@ constexpr int substeps_for(const Target<T>& from, const Target<T>& to,
   return n;
 }
 
+// The verdict once the iteration bound is used up: converged in exactly
+// kMaxNewtonIterations iterations, or not at all.
+template <typename T>
+constexpr int after_last_iteration(const Linkage<T>& k, const Pose<T>& pose, const Target<T>& t,
+                                   SolveStatus& status) {
+  T r[kUnknowns] = {};
+  residuals(k, pose, t, r);
+  if (max_abs(r) <= Math<T>::newton_tolerance()) {
+    status = SolveStatus::ok;
+    return kMaxNewtonIterations;
+  }
+  status = SolveStatus::not_converged;
+  return -1;
+}
+
 }  // namespace detail
 
 // Newton's method at a fixed target, from the warm start in `pose`.
@@ -113,13 +128,7 @@ constexpr int newton(const Linkage<T>& k, Pose<T>& pose, const Target<T>& t,
     lu_solve(f, r, dx);
     detail::apply_step(pose, dx);
   }
-  residuals(k, pose, t, r);
-  if (detail::max_abs(r) <= tol) {
-    status = SolveStatus::ok;
-    return kMaxNewtonIterations;
-  }
-  status = SolveStatus::not_converged;
-  return -1;
+  return detail::after_last_iteration(k, pose, t, status);
 }
 
 // The chord method (modified Newton): Newton's method that factors the
@@ -174,13 +183,7 @@ constexpr int chord_newton(const Linkage<T>& k, Pose<T>& pose, const Target<T>& 
     lu_solve(f, r, dx);
     detail::apply_step(pose, dx);
   }
-  residuals(k, pose, t, r);
-  if (detail::max_abs(r) <= tol) {
-    status = SolveStatus::ok;
-    return kMaxNewtonIterations;
-  }
-  status = SolveStatus::not_converged;
-  return -1;
+  return detail::after_last_iteration(k, pose, t, status);
 }
 
 // Marches `pose`, solved at `from`, to `to`, as `policy` says. On failure
