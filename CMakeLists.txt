@@ -16,10 +16,18 @@ add_library(kingpin_warnings INTERFACE)
 target_compile_options(kingpin_warnings INTERFACE
   -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow -Wpedantic -Werror)
 
+set(KINGPIN_MPS2 OFF)
+if(NOT KINGPIN_HOST AND CMAKE_SYSTEM_PROCESSOR STREQUAL "cortex-m3")
+  set(KINGPIN_MPS2 ON)
+  # Frame sizes and call graphs beside every object, for the worst-case
+  # stack of the frame path (scripts/target-report).
+  add_compile_options(-fstack-usage -fcallgraph-info=su)
+endif()
+
 add_subdirectory(firmware)
 add_subdirectory(hal)
 
-if(NOT KINGPIN_HOST AND CMAKE_SYSTEM_PROCESSOR STREQUAL "cortex-m3")
+if(KINGPIN_MPS2)
   add_subdirectory(tests/target)  # the mps2-an385 images: firmware, golden run, benchmark
 endif()
 

@@ -1,6 +1,6 @@
 // Speed of the real-time core on the host (x86-64), default geometry:
 //   build/host/bench/kingpin_bench_core
-// On-target instruction counts: bench/target_instructions.sh.
+// On-target instruction counts: scripts/target-report.
 #include <benchmark/benchmark.h>
 
 #include <memory>

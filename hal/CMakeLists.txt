@@ -16,7 +16,7 @@ if(KINGPIN_HOST)
   )
   target_include_directories(kingpin_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(kingpin_hal PUBLIC kingpin_core PRIVATE kingpin_warnings)
-elseif(CMAKE_SYSTEM_PROCESSOR STREQUAL "cortex-m3")
+elseif(KINGPIN_MPS2)
   # QEMU's mps2-an385 board. An object library, so the startup code, the
   # vectors and the __sinit override are always linked, not picked from an
   # archive only when something happens to ask for them.
@@ -40,10 +40,9 @@ elseif(CMAKE_SYSTEM_PROCESSOR STREQUAL "cortex-m3")
   foreach(symbol ${heap_entry_points})
     list(APPEND heap_guard "-Wl,--wrap=${symbol}")
   endforeach()
-  set(KINGPIN_MPS2_LINK_OPTIONS
-      -nostartfiles --specs=nano.specs --specs=rdimon.specs
-      -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385/mps2_an385.ld
-      ${heap_guard}
-      CACHE INTERNAL "link options of every mps2-an385 image")
-  target_link_options(kingpin_board_mps2_an385 INTERFACE ${KINGPIN_MPS2_LINK_OPTIONS})
+  set(KINGPIN_MPS2_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385/mps2_an385.ld
+      CACHE INTERNAL "the images' memory map (they relink when it changes)")
+  target_link_options(kingpin_board_mps2_an385 INTERFACE
+    -nostartfiles --specs=nano.specs --specs=rdimon.specs -T${KINGPIN_MPS2_LINKER_SCRIPT}
+    ${heap_guard})
 endif()

@@ -1,8 +1,6 @@
 # Cross-compiling for an ARM Cortex-M3 (no FPU), QEMU's mps2-an385 board,
 # with Debian's gcc-arm-none-eabi, libnewlib-arm-none-eabi and
-# libstdc++-arm-none-eabi-newlib. -fstack-usage and -fcallgraph-info leave
-# each object's frame sizes and call graph beside it, for the worst-case
-# stack of the frame path (scripts/target-report).
+# libstdc++-arm-none-eabi-newlib.
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR cortex-m3)
 
@@ -19,7 +17,7 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 
 set(KINGPIN_TARGET_FLAGS "-mcpu=cortex-m3 -mthumb -mfloat-abi=soft -ffunction-sections -fdata-sections")
 set(CMAKE_C_FLAGS_INIT "${KINGPIN_TARGET_FLAGS}")
-set(CMAKE_CXX_FLAGS_INIT "${KINGPIN_TARGET_FLAGS} -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit -fstack-usage -fcallgraph-info=su")
+set(CMAKE_CXX_FLAGS_INIT "${KINGPIN_TARGET_FLAGS} -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit")
 set(CMAKE_EXE_LINKER_FLAGS_INIT "-Wl,--gc-sections")
 
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)

@@ -59,7 +59,8 @@ constexpr uint64_t div_wide(U128 n, uint64_t d, uint64_t& remainder, bool& overf
 }
 
 // The number of significant bits of v: 0 for 0, 64 for v >= 2^63.
-// A fixed six-step binary search (no loop, no compiler builtin).
+// A binary search in a fixed six steps (no data-dependent loop, no
+// compiler builtin).
 constexpr int bit_length(uint64_t v) {
   int n = 0;
   for (int half = 32; half >= 1; half /= 2) {

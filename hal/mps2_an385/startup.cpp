@@ -1,7 +1,8 @@
 // Reset and exception vectors of the Cortex-M3: the reset handler lays out
 // memory (copies .data, zeroes .bss, runs constructors), opens the
-// semihosting console and runs main(); a fault prints what it was and
-// exits non-zero, so a crashed image can never pass a test.
+// semihosting console and runs the image (board::image_main()); a fault
+// prints what it was and exits non-zero, so a crashed image can never pass
+// a test.
 #include <stdint.h>
 #include <stdlib.h>
 #include <unistd.h>

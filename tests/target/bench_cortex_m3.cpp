@@ -74,7 +74,8 @@ void breakdown(const kingpin::Linkage<F>& k) {
   for (uint32_t i = 0; i < kN; ++i) g_sink = in[i & 15] + in[(i + 5) & 15];
   const uint64_t loop = instructions_since(t0) / kN;  // the loop and its volatile reads
   auto per_call = [&](const char* label, uint64_t start) {
-    report(label, instructions_since(start) / kN - loop);
+    const uint64_t total = instructions_since(start) / kN;
+    report(label, total > loop ? total - loop : 0);
   };
   t0 = board::ticks();
   for (uint32_t i = 0; i < kN; ++i) g_sink = (a(i) * b(i)).raw();
@@ -162,8 +163,10 @@ int kingpin::board::image_main() {
   uint64_t t0 = board::ticks();
   const kingpin::module::ConfigureResult r =
       kingpin::module::configure(g, default_corner::domain(), g_tables);
-  report("table_build_front_corner_instructions", instructions_since(t0));
-  report("table_build_stack_bytes", board::stack_used());
+  const uint64_t build = instructions_since(t0);
+  const size_t build_stack = board::stack_used();  // before report() uses the stack
+  report("table_build_front_corner_instructions", build);
+  report("table_build_stack_bytes", build_stack);
   if (r.status != kingpin::module::ConfigureStatus::ok) return 1;
 
   kingpin::Linkage<F> k = {};
@@ -191,7 +194,10 @@ int kingpin::board::image_main() {
   report("table_estimate_instructions", instructions_since(t0) / kReps);
 
   // The real-time path: one RideHeight frame in, decoded, estimated, and
-  // Alignment + SteeringAxis encoded and handed to the sink.
+  // Alignment + SteeringAxis encoded and handed to the sink. The mean over
+  // a steady stream, then the worst single frame over every branch the
+  // path has: travel inside and beyond the domain on both sides, the rack
+  // fresh and stale, alive-counter jumps, a sensor fault.
   NullSink bus;
   kingpin::hal::ManualClock clock;
   kingpin::module::Module m(bus, clock);
@@ -205,7 +211,27 @@ int kingpin::board::image_main() {
   board::paint_stack();
   t0 = board::ticks();
   for (uint32_t i = 0; i < kReps; ++i) m.on_frame(frames[i % 16]);
-  report("frame_to_two_frames_instructions", instructions_since(t0) / kReps);
-  report("frame_path_stack_bytes", board::stack_used());
+  const uint64_t mean = instructions_since(t0) / kReps;
+  uint64_t worst = 0;
+  uint8_t counter = 0;
+  for (uint32_t i = 0; i < 64; ++i) {
+    clock.set(uint64_t{i} * 10000u);
+    if (i < 32 || i >= 48)  // the rack goes stale for frames 32..47
+      m.on_frame(kingpin::can::encode_sensor(kingpin::can::kRackPositionId,
+                                             static_cast<int32_t>(i % 8) * 700 - 2500, 0,
+                                             static_cast<uint8_t>(i & 15u)));
+    counter = static_cast<uint8_t>((counter + (i % 9 == 0 ? 3 : 1)) & 15u);  // some jumps
+    const kingpin::can::CanFrame f = kingpin::can::encode_sensor(
+        kingpin::can::kRideHeightId, static_cast<int32_t>(i) * 250 - 8000, i % 13 == 0 ? 1 : 0,
+        counter);
+    t0 = board::ticks();
+    m.on_frame(f);
+    const uint64_t one = instructions_since(t0);
+    worst = one > worst ? one : worst;
+  }
+  const size_t frame_stack = board::stack_used();
+  report("frame_to_two_frames_instructions", mean);
+  report("frame_to_two_frames_worst_instructions", worst);
+  report("frame_path_stack_bytes", frame_stack);
   return 0;
 }

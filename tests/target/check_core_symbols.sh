@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Cross-builds the core for Cortex-M3 (the cortex-m3 preset) and fails if its
 # objects reference the heap, floating-point helpers or exception machinery.
-# Usage: check_core_symbols.sh SOURCE_DIR
+# Usage: check_core_symbols.sh SOURCE_DIR [CROSS_BUILD_DIR]
 set -euo pipefail
 src=$1
-cd "$src"
-cmake --preset cortex-m3 >/dev/null
-cmake --build --preset cortex-m3 >/dev/null
-lib=build/cortex-m3/firmware/libkingpin_firmware.a
+build=${2:-$src/build/cortex-m3}
+source "$(dirname "$0")/cross_build.sh"
+cross_build "$src" "$build"
+lib=$build/firmware/libkingpin_firmware.a
 [ -f "$lib" ] || { echo "FAIL: $lib not built"; exit 1; }
 undefined=$(arm-none-eabi-nm -u -A "$lib" | awk '{print $NF}' | sort -u)
 forbidden='^(malloc|free|calloc|realloc|_Znw.*|_Zna.*|_Zdl.*|_Zda.*|__aeabi_[df].*|__(add|sub|mul|div|fix|float|extend|trunc)[sd]f.*|__cxa_.*|__gxx_personality.*|_Unwind_.*|__aeabi_unwind.*|abort|exit|printf|puts|_write|_sbrk)$'

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Runs the golden computations (fixed-point arithmetic, the solver, tables,
 # the module) on x86-64 and on a Cortex-M3 (QEMU's mps2-an385) and requires
-# byte-identical output. Usage: run_golden.sh SOURCE_DIR GOLDEN_HOST
+# byte-identical output.
+# Usage: run_golden.sh SOURCE_DIR GOLDEN_HOST [CROSS_BUILD_DIR]
 set -euo pipefail
 src=$1
 host_golden=$2
-cd "$src"
-cmake --preset cortex-m3 >/dev/null
-cmake --build --preset cortex-m3 >/dev/null
-elf=build/cortex-m3/tests/target/golden_mps2.elf
+build=${3:-$src/build/cortex-m3}
+source "$(dirname "$0")/cross_build.sh"
+cross_build "$src" "$build"
+elf=$build/tests/target/golden_mps2.elf
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$host_golden" >"$work/x86_64.txt"

@@ -6,14 +6,14 @@
 # syntax; the two transcripts are identical byte for byte (every frame the
 # target emits is what the host emits for the same input); and the tables
 # built on the target are bit-identical to the host's.
-# Usage: run_image.sh SOURCE_DIR IMAGE_HOST
+# Usage: run_image.sh SOURCE_DIR IMAGE_HOST [CROSS_BUILD_DIR]
 set -euo pipefail
 src=$1
 image_host=$2
-cd "$src"
-cmake --preset cortex-m3 >/dev/null
-cmake --build --preset cortex-m3 >/dev/null
-elf=$src/build/cortex-m3/tests/target/kingpin_image.elf
+build=${3:-$src/build/cortex-m3}
+source "$(dirname "$0")/cross_build.sh"
+cross_build "$src" "$build"
+elf=$build/tests/target/kingpin_image.elf
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir "$work/target" "$work/host"

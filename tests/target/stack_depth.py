@@ -25,6 +25,8 @@ def load(dirs):
     names, sizes, calls = {}, {}, {}
     for d in dirs:
         for ci in pathlib.Path(d).rglob('*.ci'):
+            if not ci.with_suffix('.obj').exists():
+                continue  # left behind by a source that is gone
             for line in ci.read_text().splitlines():
                 m = NODE.match(line)
                 if m:

@@ -31,7 +31,7 @@ constexpr int kMaxSent = 16;  // a tick sends at most four pairs and ModuleStatu
 
 // Static storage, as on the target: nothing is allocated.
 CornerTables g_tables[kingpin::can::kCorners];
-kingpin::hal::StaticMemoryBus<kMaxSent> g_bus;
+kingpin::hal::StaticMemoryBus<kMaxSent + 1> g_bus;  // room to see an overfull batch
 kingpin::hal::ManualClock g_clock;
 kingpin::module::Module g_module(g_bus, g_clock);
 FrameChecks g_checks;
@@ -110,7 +110,7 @@ int drain(CanFrame (&sent)[kMaxSent]) {
 // One scripted frame over the bus into the module, and its checks.
 bool feed(uint32_t ms, const Scripted& s, CanFrame (&sent)[kMaxSent]) {
   CanFrame f;
-  if (!g_bus.inject(s.frame) || !g_bus.receive(f)) {
+  if (!g_bus.inject(s.frame) || !g_bus.receive(f)) {  // one frame in flight: a bus bug
     note("check failed: the in-memory bus lost a frame");
     return false;
   }
