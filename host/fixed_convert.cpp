@@ -43,13 +43,20 @@ ArmAngles<double> angles_to_double(const ArmAngles<fixed::Fixed>& a) {
 }  // namespace
 
 Characteristics<double> to_double(const Characteristics<fixed::Fixed>& c) {
-  return {to_double(c.camber_deg),    to_double(c.toe_deg),       to_double(c.caster_deg),
-          to_double(c.kpi_deg),       to_double(c.steer_deg),     to_double(c.scrub_mm),
-          to_double(c.trail_mm),      to_double(c.ubj),           to_double(c.lbj),
-          to_double(c.tro),           to_double(c.wheel_centre),  to_double(c.contact_point),
-          optional_to_double(c.front_view_ic), optional_to_double(c.roll_centre),
-          optional_to_double(c.side_view_ic),  angles_to_double(c.upper),
-          angles_to_double(c.lower),           optional_to_double(c.motion_ratio),
+  const Alignment<double> alignment = {
+      to_double(c.camber_deg), to_double(c.toe_deg),      to_double(c.caster_deg),
+      to_double(c.kpi_deg),    to_double(c.steer_deg),    to_double(c.scrub_mm),
+      to_double(c.trail_mm),   to_double(c.wheel_centre), to_double(c.contact_point)};
+  return {alignment,
+          to_double(c.ubj),
+          to_double(c.lbj),
+          to_double(c.tro),
+          optional_to_double(c.front_view_ic),
+          optional_to_double(c.roll_centre),
+          optional_to_double(c.side_view_ic),
+          angles_to_double(c.upper),
+          angles_to_double(c.lower),
+          optional_to_double(c.motion_ratio),
           to_double(c.residual_mm)};
 }
 

@@ -28,8 +28,10 @@ struct Optional2 {
   T b;
 };
 
+// The wheel's alignment and steering-axis geometry at a solved pose: what
+// the real-time tables hold, and the first part of Characteristics.
 template <typename T>
-struct Characteristics {
+struct Alignment {
   T camber_deg;
   T toe_deg;
   T caster_deg;
@@ -37,11 +39,17 @@ struct Characteristics {
   T steer_deg;
   T scrub_mm;
   T trail_mm;
+  Vec3<T> wheel_centre;
+  Vec3<T> contact_point;
+};
+
+// Everything the simulator reports of a solved pose: the alignment (what
+// the real-time tables hold) and the rest.
+template <typename T>
+struct Characteristics : Alignment<T> {
   Vec3<T> ubj;
   Vec3<T> lbj;
   Vec3<T> tro;
-  Vec3<T> wheel_centre;
-  Vec3<T> contact_point;
   Optional2<T> front_view_ic;  // (x, y) in the plane z = CP_z
   Optional2<T> roll_centre;    // (y, unused): height at x = CP_x - track/2
   Optional2<T> side_view_ic;   // (z, y) in the plane x = CP_x
@@ -131,21 +139,6 @@ constexpr Optional2<T> motion_ratio(const Linkage<T>& k, const Pose<T>& p,
 
 }  // namespace detail
 
-// The wheel's alignment and steering-axis geometry at a solved pose: what
-// the real-time tables hold, and the first part of characteristics().
-template <typename T>
-struct Alignment {
-  T camber_deg;
-  T toe_deg;
-  T caster_deg;
-  T kpi_deg;
-  T steer_deg;
-  T scrub_mm;
-  T trail_mm;
-  Vec3<T> wheel_centre;
-  Vec3<T> contact_point;
-};
-
 template <typename T>
 constexpr Alignment<T> alignment(const Linkage<T>& k, const Pose<T>& p) {
   const T zero = Math<T>::from_int(0);
@@ -174,21 +167,12 @@ constexpr Characteristics<T> characteristics(const Linkage<T>& k,
   const T zero = Math<T>::from_int(0);
   const CornerGeometry<T>& g = k.geometry;
   const Hardpoints<T>& h = g.points;
-  const Alignment<T> a = alignment(k, p);
   Characteristics<T> c = {};
-  c.camber_deg = a.camber_deg;
-  c.toe_deg = a.toe_deg;
-  c.caster_deg = a.caster_deg;
-  c.kpi_deg = a.kpi_deg;
-  c.steer_deg = a.steer_deg;
-  c.scrub_mm = a.scrub_mm;
-  c.trail_mm = a.trail_mm;
+  static_cast<Alignment<T>&>(c) = alignment(k, p);
   c.ubj = p.ubj;
   c.lbj = p.lbj;
   c.tro = p.tro;
-  c.wheel_centre = a.wheel_centre;
-  c.contact_point = a.contact_point;
-  const Vec3<T> cp = a.contact_point;
+  const Vec3<T> cp = c.contact_point;
 
   using detail::Cut;
   c.front_view_ic = detail::intersect(
