@@ -28,9 +28,7 @@ constexpr int64_t clamp64(int64_t v, int64_t lo, int64_t hi) {
   return v < lo ? lo : (v > hi ? hi : v);
 }
 
-constexpr uint64_t magnitude(int64_t v) {
-  return v < 0 ? uint64_t{0} - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
-}
+using fixed::magnitude;
 
 constexpr int64_t with_sign(uint64_t m, bool negative) {  // m < 2^63
   const int64_t v = static_cast<int64_t>(m);

@@ -127,9 +127,6 @@ class Fixed {
   }
   static constexpr int64_t saturated(bool negative) { return negative ? kMinRaw : kMaxRaw; }
 
-  static constexpr uint64_t magnitude(int64_t v) {
-    return v < 0 ? uint64_t{0} - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
-  }
   // The signed value of magnitude m, saturated when it does not fit.
   static constexpr Fixed signed_result(bool too_big, uint64_t m, bool negative) {
     if (too_big || m > static_cast<uint64_t>(kMaxRaw))

@@ -44,10 +44,6 @@ constexpr int64_t asr(int64_t v, int s) {
                 : -static_cast<int64_t>(((uint64_t{0} - static_cast<uint64_t>(v)) - 1u) >> s) - 1;
 }
 
-constexpr uint64_t magnitude(int64_t v) {
-  return v < 0 ? uint64_t{0} - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
-}
-
 // An angle in 2^-60 rad to degrees in Q39.24, rounded to nearest.
 Fixed degrees(int64_t angle) {
   // deg * 2^24 = angle * (180/pi * 2^57) / 2^93

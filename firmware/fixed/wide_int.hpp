@@ -13,6 +13,11 @@ struct U128 {
   uint64_t lo;
 };
 
+// |v| as an unsigned value: exact for every int64_t, INT64_MIN included.
+constexpr uint64_t magnitude(int64_t v) {
+  return v < 0 ? uint64_t{0} - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
+}
+
 // Full 64 x 64 -> 128-bit product (four 32 x 32 -> 64 partial products).
 constexpr U128 mul_wide(uint64_t a, uint64_t b) {
   const uint64_t a0 = a & 0xFFFFFFFFu, a1 = a >> 32;
