@@ -18,9 +18,12 @@ int image_main();  // defined by each image
 constexpr uint32_t kCpuHz = 25000000;
 constexpr uint32_t kInstructionsPerTick = 1000000000u / kCpuHz;  // 40
 
-// Writes to the host's standard output or standard error.
+// Writes to the host's standard output or standard error; the _line forms
+// write a C string and a newline.
 void write_stdout(const char* text, size_t length);
 void write_stderr(const char* text, size_t length);
+void write_stdout_line(const char* text);
+void write_stderr_line(const char* text);
 
 // Files on the host, relative to QEMU's working directory: create (or
 // truncate) one, append to it, close it. -1 / false when the host refuses.

@@ -1,6 +1,7 @@
 // Console and file output through newlib's POSIX-style calls, which
 // librdimon turns into ARM semihosting requests to QEMU.
 #include <fcntl.h>
+#include <string.h>
 #include <unistd.h>
 
 #include "board.hpp"
@@ -21,6 +22,16 @@ void write_all(int fd, const char* text, size_t length) {
 
 void write_stdout(const char* text, size_t length) { write_all(1, text, length); }
 void write_stderr(const char* text, size_t length) { write_all(2, text, length); }
+
+void write_stdout_line(const char* text) {
+  write_all(1, text, strlen(text));
+  write_all(1, "\n", 1);
+}
+
+void write_stderr_line(const char* text) {
+  write_all(2, text, strlen(text));
+  write_all(2, "\n", 1);
+}
 
 int file_create(const char* name) { return open(name, O_WRONLY | O_CREAT | O_TRUNC, 0644); }
 

@@ -5,7 +5,6 @@
 // length checks that ratio first. Run by scripts/target-report, which
 // records the figures in docs/PERFORMANCE.md's format.
 #include <stdint.h>
-#include <string.h>
 
 #include "board.hpp"
 #include "can/messages.hpp"
@@ -26,18 +25,15 @@ using kingpin::fixed::Fixed;
 using F = Fixed;
 namespace board = kingpin::board;
 
-void print(const char* text) {
-  board::write_stdout(text, strlen(text));
-  board::write_stdout("\n", 1);
-}
-
 // Instructions from processor-clock ticks (exact to one tick, 40 instructions).
 uint64_t instructions_since(uint64_t start_ticks) {
   return (board::ticks() - start_ticks) * board::kInstructionsPerTick;
 }
 
 // "name value" on one line, the format scripts/target-report reads.
-void report(const char* name, uint64_t value) { target_text::Line(print) << name << " " << value; }
+void report(const char* name, uint64_t value) {
+  target_text::Line(board::write_stdout_line) << name << " " << value;
+}
 
 kingpin::tables::CornerTables g_tables;
 volatile int64_t g_sink;  // keeps the breakdown's results alive

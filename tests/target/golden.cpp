@@ -1,6 +1,7 @@
 #include "golden.hpp"
 
 #include "default_geometry.hpp"
+#include "text_line.hpp"
 
 #include <stdint.h>
 
@@ -19,34 +20,9 @@ namespace {
 using kingpin::fixed::Fixed;
 using F = Fixed;
 
-// A line buffer with integer formatting only (no printf: the target has none).
-class Line {
- public:
-  Line& operator<<(const char* s) {
-    while (*s != '\0' && n_ < sizeof(buf_) - 1) buf_[n_++] = *s++;
-    return *this;
-  }
-  Line& operator<<(int64_t v) {
-    char digits[24];
-    int k = 0;
-    uint64_t m = v < 0 ? uint64_t{0} - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
-    do {
-      digits[k++] = static_cast<char>('0' + m % 10);
-      m /= 10;
-    } while (m != 0);
-    if (v < 0 && n_ < sizeof(buf_) - 1) buf_[n_++] = '-';
-    while (k > 0 && n_ < sizeof(buf_) - 1) buf_[n_++] = digits[--k];
-    return *this;
-  }
-  Line& operator<<(F v) { return *this << v.raw(); }
-  ~Line() {
-    buf_[n_] = '\0';
-    print_line(buf_);
-  }
-
- private:
-  char buf_[256];
-  unsigned n_ = 0;
+// One line of the run's output, through the platform's print_line.
+struct Line : target_text::Line {
+  Line() : target_text::Line(print_line) {}
 };
 
 kingpin::CornerGeometry<F> fs_front() { return default_corner::geometry(); }

@@ -1,12 +1,14 @@
 // One line of text built without printf (the bare-metal images have none):
-// strings, decimal integers and CAN frames in cansend syntax. The line is
-// handed to `emit` when the builder goes out of scope.
+// strings, decimal integers, raw fixed-point values and CAN frames in
+// cansend syntax. The line is handed to `emit` when the builder goes out of
+// scope.
 #pragma once
 
 #include <stddef.h>
 #include <stdint.h>
 
 #include "can/can_frame.hpp"
+#include "fixed/fixed.hpp"
 
 namespace target_text {
 
@@ -21,6 +23,8 @@ class Line {
     emit_(buf_);
   }
 
+  // A fixed-point value as its raw integer: exact, and no formatting to differ.
+  Line& operator<<(kingpin::fixed::Fixed v) { return *this << v.raw(); }
   Line& operator<<(const char* s) {
     while (*s != '\0') put(*s++);
     return *this;
@@ -65,7 +69,7 @@ class Line {
   void hex(unsigned nibble) { put("0123456789ABCDEF"[nibble & 0xFu]); }
 
   Emit emit_;
-  char buf_[160];
+  char buf_[256];
   size_t n_ = 0;
 };
 

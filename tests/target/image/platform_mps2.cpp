@@ -1,21 +1,10 @@
 // The image on the mps2-an385 board: transcript and notes through
 // semihosting, tables written to files on the host.
-#include <string.h>
-
 #include "board.hpp"
 #include "platform.hpp"
 
-namespace {
-
-void line_to(void (*write)(const char*, size_t), const char* line) {
-  write(line, strlen(line));
-  write("\n", 1);
-}
-
-}  // namespace
-
-void image::out(const char* line) { line_to(kingpin::board::write_stdout, line); }
-void image::note(const char* line) { line_to(kingpin::board::write_stderr, line); }
+void image::out(const char* line) { kingpin::board::write_stdout_line(line); }
+void image::note(const char* line) { kingpin::board::write_stderr_line(line); }
 int image::file_create(const char* name) { return kingpin::board::file_create(name); }
 bool image::file_write(int file, const uint8_t* bytes, size_t length) {
   return kingpin::board::file_write(file, bytes, length);
