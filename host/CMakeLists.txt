@@ -74,6 +74,7 @@ add_library(kingpin_host STATIC
   vehicle/car_select.cpp
   vehicle/car_tables.cpp
   vehicle/ground_frame.cpp
+  vehicle/module_vehicle.cpp
   vehicle/vehicle_csv.cpp
   vehicle/vehicle_frame.cpp
   vehicle/vehicle_plot.cpp

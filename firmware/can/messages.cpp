@@ -16,6 +16,8 @@ constexpr SignalSpec kRackSignals[] = {kRack, kSensorStatus, kCounter, kCrc};
 constexpr SignalSpec kAlignmentSignals[] = {kCamber, kToe,     kCaster,    kCounter, kValid,
                                         kSensorFault, kClamped, kRackStale, kCrc};
 constexpr SignalSpec kSteeringSignals[] = {kKpi, kScrub, kTrail, kCounter, kValid, kCrc};
+constexpr SignalSpec kRoadCamberSignals[] = {kRoadCamber, kCounter, kValid, kClamped, kCrc};
+constexpr SignalSpec kAttitudeSignals[] = {kRoll, kPitch, kWarp, kCounter, kValid, kClamped, kCrc};
 constexpr SignalSpec kStatusSignals[] = {kCrcErrors, kCounterErrors, kTimeouts, kDropped,
                                      kGeometryId, kCounter,      kState,    kCrc};
 constexpr SignalSpec kConfigSignals[] = {kConfigFL,    kConfigFR,    kConfigRL,    kConfigRR,
@@ -121,6 +123,8 @@ const MessageSpec kMessages[] = {
     {"RackPosition", kRackPositionId, 1, kSensorCycleMs, kRackSignals, count_of(kRackSignals)},
     {"Alignment", kAlignmentId, 4, 0, kAlignmentSignals, count_of(kAlignmentSignals)},
     {"SteeringAxis", kSteeringAxisId, 4, 0, kSteeringSignals, count_of(kSteeringSignals)},
+    {"RoadCamber", kRoadCamberId, 4, kRoadCycleMs, kRoadCamberSignals, count_of(kRoadCamberSignals)},
+    {"BodyAttitude", kBodyAttitudeId, 1, kRoadCycleMs, kAttitudeSignals, count_of(kAttitudeSignals)},
     {"ModuleStatus", kModuleStatusId, 1, kModuleStatusCycleMs, kStatusSignals, count_of(kStatusSignals)},
     {"ModuleConfig", kModuleConfigId, 1, kModuleStatusCycleMs, kConfigSignals, count_of(kConfigSignals)},
 };
@@ -214,6 +218,20 @@ CanFrame encode_steering_axis(Corner c, const SteeringAxisOut& m, uint8_t counte
                      field<kTrail>(static_cast<uint32_t>(raw_of<kTrail>(m.trail_mm))) |
                      flag<kValid>(m.valid);
   return protected_frame(kSteeringAxisId + static_cast<uint32_t>(c), p, counter);
+}
+
+CanFrame encode_road_camber(Corner c, const RoadCamberOut& m, uint8_t counter) {
+  const uint64_t p = field<kRoadCamber>(static_cast<uint32_t>(raw_of<kRoadCamber>(m.camber_deg))) |
+                     flag<kValid>(m.valid) | flag<kClamped>(m.clamped);
+  return protected_frame(kRoadCamberId + static_cast<uint32_t>(c), p, counter);
+}
+
+CanFrame encode_body_attitude(const BodyAttitudeOut& m, uint8_t counter) {
+  const uint64_t p = field<kRoll>(static_cast<uint32_t>(raw_of<kRoll>(m.roll_deg))) |
+                     field<kPitch>(static_cast<uint32_t>(raw_of<kPitch>(m.pitch_deg))) |
+                     field<kWarp>(static_cast<uint32_t>(raw_of<kWarp>(m.warp_deg))) |
+                     flag<kValid>(m.valid) | flag<kClamped>(m.clamped);
+  return protected_frame(kBodyAttitudeId, p, counter);
 }
 
 CanFrame encode_module_status(const ModuleStatusOut& m, uint8_t counter) {

@@ -19,11 +19,14 @@ constexpr uint32_t kRideHeightId = 0x120;  // + corner
 constexpr uint32_t kRackPositionId = 0x130;
 constexpr uint32_t kAlignmentId = 0x220;  // + corner
 constexpr uint32_t kSteeringAxisId = 0x230;  // + corner
+constexpr uint32_t kRoadCamberId = 0x240;  // + corner
+constexpr uint32_t kBodyAttitudeId = 0x250;
 constexpr uint32_t kModuleStatusId = 0x2F0;
 constexpr uint32_t kModuleConfigId = 0x2F1;
 
 constexpr uint32_t kSensorCycleMs = 10;
 constexpr uint32_t kModuleStatusCycleMs = 100;
+constexpr uint32_t kRoadCycleMs = 10;  // RoadCamber_xx and BodyAttitude
 constexpr int16_t kNotAvailable = -32768;  // raw 0x8000 of Travel and Rack
 constexpr uint8_t kStatusOk = 0;
 constexpr uint8_t kStatusNotAvailable = 255;
@@ -92,6 +95,22 @@ struct SteeringAxisOut {
   bool valid;
 };
 
+// Camber to the road (RoadCamber_xx) and the body's attitude to it
+// (BodyAttitude); module/module.hpp says when they are valid.
+struct RoadCamberOut {
+  Fixed camber_deg;  // relative to the ground under the corner's axle
+  bool valid;
+  bool clamped;
+};
+
+struct BodyAttitudeOut {
+  Fixed roll_deg;   // ISO 8855, right side down +: the mean of the axles'
+  Fixed pitch_deg;  // nose down +
+  Fixed warp_deg;   // front axle's roll - rear axle's
+  bool valid;
+  bool clamped;
+};
+
 enum class ModuleState : uint8_t {
   starting = 0,
   running = 1,
@@ -129,6 +148,8 @@ SensorReading decode_sensor(const CanFrame& f);
 
 CanFrame encode_alignment(Corner c, const AlignmentOut& m, uint8_t counter);
 CanFrame encode_steering_axis(Corner c, const SteeringAxisOut& m, uint8_t counter);
+CanFrame encode_road_camber(Corner c, const RoadCamberOut& m, uint8_t counter);
+CanFrame encode_body_attitude(const BodyAttitudeOut& m, uint8_t counter);
 CanFrame encode_module_status(const ModuleStatusOut& m, uint8_t counter);
 CanFrame encode_module_config(const ModuleConfigOut& m, uint8_t counter);
 // For sensor simulators and tests: an E2E-protected sensor frame; `raw`
@@ -152,6 +173,10 @@ inline constexpr SignalSpec kRackStale = {"RackStale", 55, 1, false, 1, 1, "", f
 inline constexpr SignalSpec kKpi = {"KPI", 0, 16, true, 1, 1000, "deg", false};
 inline constexpr SignalSpec kScrub = {"Scrub", 16, 16, true, 1, 100, "mm", false};
 inline constexpr SignalSpec kTrail = {"Trail", 32, 16, true, 1, 100, "mm", false};
+inline constexpr SignalSpec kRoadCamber = {"RoadCamber", 0, 16, true, 1, 1000, "deg", false};
+inline constexpr SignalSpec kRoll = {"Roll", 0, 16, true, 1, 1000, "deg", false};
+inline constexpr SignalSpec kPitch = {"Pitch", 16, 16, true, 1, 1000, "deg", false};
+inline constexpr SignalSpec kWarp = {"Warp", 32, 16, true, 1, 1000, "deg", false};
 inline constexpr SignalSpec kCrcErrors = {"CrcErrors", 0, 8, false, 1, 1, "", false};
 inline constexpr SignalSpec kCounterErrors = {"CounterErrors", 8, 8, false, 1, 1, "", false};
 inline constexpr SignalSpec kTimeouts = {"Timeouts", 16, 8, false, 1, 1, "", false};

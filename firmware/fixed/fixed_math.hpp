@@ -6,6 +6,7 @@
 //   sqrt       within 0.5 LSB (correctly rounded) for every input
 //   atan2_deg  within 2 LSB (1.2e-7 deg) for every direction and magnitude
 //   asin_deg   within 2 LSB of asin of the exact input, for every input
+//   sin_cos_deg within 2 LSB for |angle| <= 270 deg
 #pragma once
 
 #include "fixed/fixed.hpp"
@@ -23,6 +24,11 @@ Fixed atan2_deg(Fixed y, Fixed x);
 // asin(s) in degrees for s clamped to [-1, 1].
 Fixed asin_deg(Fixed s);
 
+// sin and cos of an angle in degrees, |a| <= 270 (beyond, as at +-270):
+// folded into [-90, 90], then Taylor series to x^11 and x^12 in Q30
+// integers; within 2 LSB of the C library (tests/unit/fixed_math_test.cpp).
+void sin_cos_deg(Fixed deg, Fixed& sine, Fixed& cosine);
+
 }  // namespace kingpin::fixed
 
 namespace kingpin {
@@ -36,6 +42,7 @@ struct Math<fixed::Fixed> {
   static constexpr F abs(F a) { return a < F() ? -a : a; }
   static F atan2_deg(F y, F x) { return fixed::atan2_deg(y, x); }
   static F asin_deg(F s) { return fixed::asin_deg(s); }
+  static void sin_cos_deg(F a, F& s, F& c) { fixed::sin_cos_deg(a, s, c); }
   // Positions move in 6e-8 mm quanta and a distance residual then in about
   // the same: 16 quanta (1e-6 mm) is a few times the floor.
   static constexpr F newton_tolerance() { return F::from_raw(16); }

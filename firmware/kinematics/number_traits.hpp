@@ -11,6 +11,7 @@
 //   static T abs(T a);
 //   static T atan2_deg(T y, T x);         degrees, (-180, 180]
 //   static T asin_deg(T s);               degrees, s clamped to [-1, 1]
+//   static void sin_cos_deg(T a, T& s, T& c);  sin and cos of a in degrees
 //   static T newton_tolerance();          mm: a pose is solved when every
 //                                         constraint residual is at or below it
 //   static T singular_pivot();            smallest usable Jacobian pivot

@@ -1,5 +1,7 @@
 #include "module/module.hpp"
 
+#include "kinematics/road_plane.hpp"
+#include "fixed/fixed_math.hpp"
 #include "tables/corner_tables.hpp"
 
 namespace kingpin::module {
@@ -46,6 +48,17 @@ void Module::set_corner_fault(can::Corner corner, can::CornerConfig state, uint1
   c = CornerState{};
   c.config = state;
   c.budget_use_percent = percent_of(budget_use_permille);
+}
+
+bool Module::set_vehicle(const VehicleGeometry* v) {
+  vehicle_ = nullptr;
+  road_started_ = false;
+  if (v == nullptr) return true;
+  if (!(v->axle_spacing > Fixed())) return false;
+  for (const VehicleCorner& c : v->corner)
+    if (!(c.lateral > Fixed())) return false;
+  vehicle_ = v;
+  return true;
 }
 
 bool Module::any_config_fault() const {
@@ -144,7 +157,9 @@ void Module::on_ride_height(int corner, const CanFrame& f) {
     // Straight into the corner's state: no 56-byte Estimate copied per frame.
     // The Travel signal is the wheel's travel or the damper's length change,
     // as the corner's tables were configured (TravelInput).
-    tables::estimate_reading_into(*c.tables, can::from_raw(r.raw, can::signal::kTravel), rack, c.last);
+    c.reading = can::from_raw(r.raw, can::signal::kTravel);
+    c.rack = rack;
+    tables::estimate_reading_into(*c.tables, c.reading, rack, c.last);
     c.has_last = true;
   }
   answer(corner, ok, now);
@@ -210,12 +225,61 @@ void Module::tick() {
     answer(i, false, now);
     advance(c.silent_due_us, kSilentRepeatUs, now);
   }
+  if (vehicle_ != nullptr && (!road_started_ || now >= road_due_us_)) {
+    if (!road_started_) road_due_us_ = now;
+    road_started_ = true;
+    send_road(now);
+    advance(road_due_us_, kRoadPeriodUs, now);
+  }
   if (!status_started_ || now >= status_due_us_) {
     if (!status_started_) status_due_us_ = now;
     status_started_ = true;
     send_status();
     advance(status_due_us_, kStatusPeriodUs, now);
   }
+}
+
+// A configured corner whose estimate is current: its sensor fresh and not
+// reporting a fault, and a steered front corner's rack fresh.
+bool Module::corner_valid(int i, uint64_t now) const {
+  const CornerState& c = corners_[i];
+  return c.tables != nullptr && is_fresh(c.sensor, now) && !c.sensor_fault &&
+         (!uses_rack(i) || is_fresh(rack_, now));
+}
+
+// RoadCamber_FL .. _RR and BodyAttitude from the four corners' last
+// estimates: once per 10 ms, not per frame, since the plane needs all four.
+void Module::send_road(uint64_t now) {
+  RoadWheel<Fixed> w[can::kCorners] = {};
+  bool all = true, valid = true, clamped = false;
+  for (int i = 0; i < can::kCorners; ++i) {
+    const CornerState& c = corners_[i];
+    if (c.tables == nullptr || !c.has_last) {
+      all = false;
+      break;
+    }
+    valid = valid && corner_valid(i, now);
+    clamped = clamped || c.last.travel_clamped || c.last.rack_clamped;
+    bool beyond = false;
+    const Fixed travel = tables::wheel_travel(*c.tables, c.reading, c.rack, beyond);
+    const tables::ContactPoint cp = tables::contact_point(*c.tables, travel, c.rack);
+    const VehicleCorner& v = vehicle_->corner[i];
+    w[i] = {v.forward,  v.lateral,  v.ground_offset, {cp.x, cp.y, cp.z}, cp.travel,
+            c.last.value[tables::kCamber], c.last.value[tables::kToe]};
+  }
+  RoadPose<Fixed> p = {};
+  if (all) p = road_pose(w, vehicle_->axle_spacing);
+  valid = valid && all;
+  for (int i = 0; i < can::kCorners; ++i) {
+    CornerState& c = corners_[i];
+    const can::RoadCamberOut r = {p.road_camber_deg[i], valid, clamped};
+    send(can::encode_road_camber(static_cast<can::Corner>(i), r, c.road_counter));
+    c.road_counter = static_cast<uint8_t>((c.road_counter + 1) & 0x0Fu);
+  }
+  const can::BodyAttitudeOut b = {half(p.roll_deg[0] + p.roll_deg[1]), p.pitch_deg,
+                                  p.roll_deg[0] - p.roll_deg[1], valid, clamped};
+  send(can::encode_body_attitude(b, attitude_counter_));
+  attitude_counter_ = static_cast<uint8_t>((attitude_counter_ + 1) & 0x0Fu);
 }
 
 can::ModuleState Module::state(uint64_t now) const {
@@ -225,9 +289,7 @@ can::ModuleState Module::state(uint64_t now) const {
   for (int i = 0; i < can::kCorners; ++i) {
     if (corners_[i].tables == nullptr) continue;
     any = true;
-    const bool valid = is_fresh(corners_[i].sensor, now) && !corners_[i].sensor_fault &&
-                       (!uses_rack(i) || is_fresh(rack_, now));
-    all_valid = all_valid && valid;
+    all_valid = all_valid && corner_valid(i, now);
   }
   if (!any) return can::ModuleState::not_configured;
   // Sensors get three cycles from start before their silence counts.

@@ -23,6 +23,7 @@
 #include "can/messages.hpp"
 #include "fixed/fixed.hpp"
 #include "module/interfaces.hpp"
+#include "module/vehicle_geometry.hpp"
 #include "tables/corner_tables.hpp"
 
 namespace kingpin::module {
@@ -30,6 +31,7 @@ namespace kingpin::module {
 constexpr uint64_t kFreshUs = uint64_t{3} * can::kSensorCycleMs * 1000;  // 30 ms
 constexpr uint64_t kSilentRepeatUs = uint64_t{100} * 1000;               // 10 Hz
 constexpr uint64_t kStatusPeriodUs = uint64_t{can::kModuleStatusCycleMs} * 1000;
+constexpr uint64_t kRoadPeriodUs = uint64_t{can::kRoadCycleMs} * 1000;  // 100 Hz
 
 struct Counters {
   uint32_t rx;                  // every frame offered to on_frame()
@@ -65,6 +67,17 @@ class Module {
   void set_corner_fault(can::Corner corner, can::CornerConfig state,
                         uint16_t budget_use_permille = 0xFFFF);
   void set_geometry_id(uint16_t id) { geometry_id_ = id; }
+  // The car the four corners belong to (nullptr: none, the default): with
+  // it the module sends, every 10 ms from tick(), each corner's camber to
+  // the road (RoadCamber_xx) and the body's roll, pitch and warp
+  // (BodyAttitude), from the four corners' last estimates and their tables'
+  // contact points (kinematics/road_plane.hpp). Valid only while all four
+  // corners are (each fresh, without a sensor fault, a steered one's rack
+  // fresh): the plane needs them all; Clamped when any corner's estimate
+  // was. Until every corner has had an estimate the values are 0, Valid 0.
+  // `vehicle` must outlive the module; false (and none) when its axle
+  // spacing or a lateral position is not positive.
+  bool set_vehicle(const VehicleGeometry* vehicle);
 
   void on_frame(const can::CanFrame& frame);
   void tick();
@@ -90,9 +103,12 @@ class Module {
     bool sensor_fault = false;  // last frame reported a fault status
     tables::Estimate last = {};
     bool has_last = false;
+    fixed::Fixed reading;  // the Travel signal and the corner's rack of `last`
+    fixed::Fixed rack;
     uint64_t silent_due_us = 0;  // next invalid frame while silent
     uint8_t alignment_counter = 0;
     uint8_t steering_counter = 0;
+    uint8_t road_counter = 0;
   };
 
   bool accept(const can::CanFrame& frame, Sensor& s, can::SensorReading& reading);
@@ -106,6 +122,8 @@ class Module {
   static void advance(uint64_t& due, uint64_t period, uint64_t now);
   void send(const can::CanFrame& frame);
   void send_status();
+  bool corner_valid(int corner, uint64_t now) const;
+  void send_road(uint64_t now);
   bool any_config_fault() const;
   can::ModuleState state(uint64_t now) const;
 
@@ -121,6 +139,10 @@ class Module {
   bool status_started_ = false;
   uint8_t status_counter_ = 0;
   uint8_t config_counter_ = 0;
+  const VehicleGeometry* vehicle_ = nullptr;
+  uint64_t road_due_us_ = 0;
+  bool road_started_ = false;
+  uint8_t attitude_counter_ = 0;
   Counters counters_ = {};
 };
 

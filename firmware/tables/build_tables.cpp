@@ -21,6 +21,17 @@ bool to_table(Fixed v, int32_t& out) {
   return true;
 }
 
+// Q39.24 -> the contact table's Q7 int16, rounded; false when it does not fit.
+bool to_contact(Fixed v, int16_t& out) {
+  constexpr int kDrop = Fixed::kFractionBits - kContactFractionBits;
+  const int64_t raw = v.raw();
+  const int64_t half = int64_t{1} << (kDrop - 1);
+  const int64_t q = raw >= 0 ? (raw + half) >> kDrop : -((-raw + half) >> kDrop);
+  if (q > INT16_MAX || q < -INT16_MAX) return false;
+  out = static_cast<int16_t>(q);
+  return true;
+}
+
 Fixed from_table(int32_t v) { return Fixed::from_raw(int64_t{v} * (int64_t{1} << kShift)); }
 
 void values_of(const Alignment<Fixed>& a, Fixed (&v)[kQuantities]) {
@@ -179,9 +190,16 @@ struct NodeVisit {
   BuildStatus operator()(int i, int j, const Pose<Fixed>& pose, const Target<Fixed>& at) {
     const int row = j + 1, col = i + 1;
     Fixed v[kQuantities];
-    values_of(alignment(k, pose), v);
+    const Alignment<Fixed> a = alignment(k, pose);
+    values_of(a, v);
     for (int q = 0; q < kQuantities; ++q)
       if (!to_table(v[q], t.coefficients[q][row][col])) return BuildStatus::out_of_range;
+    if (i % 2 == 0 && j % 2 == 0) {
+      const Vec3<Fixed>& cp = a.contact_point;
+      const Fixed xyz[3] = {cp.x, cp.y - at.travel, cp.z};
+      for (int q = 0; q < 3; ++q)
+        if (!to_contact(xyz[q], t.contact.node[q][j / 2][i / 2])) return BuildStatus::out_of_range;
+    }
     const bool damper_row = t.domain.input == TravelInput::damper && j % 2 == 0;
     int32_t* const lengths = damper_row ? t.damper.coefficients[j / 2 + 1] : nullptr;
     if (damper_row && !to_table(damper_length(k, pose) - design_length, lengths[col]))

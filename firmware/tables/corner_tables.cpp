@@ -217,6 +217,34 @@ LinePoint spline_point(const int32_t* c, int cell, uint32_t f) {
   return {Fixed::from_raw(round_shift(value, s)), Fixed::from_raw(round_shift(slope, s))};
 }
 
+ContactPoint contact_point(const CornerTables& t, Fixed travel, Fixed rack) {
+  const Domain& d = t.domain;
+  // Every other node: twice the step, half the inverse.
+  const Cell ct = locate(travel, d.travel_min, d.travel_max, Fixed::from_raw(t.inv_travel_step.raw() / 2),
+                         kContactIntervals);
+  Cell cr = {0, 0, false};  // a rear corner: row 0, weight 0 on row 1
+  if (d.steered)
+    cr = locate(rack, d.rack_min, d.rack_max, Fixed::from_raw(t.inv_rack_step.raw() / 2),
+                kContactRackIntervals);
+  const int64_t ft = ct.fraction, fr = cr.fraction;  // Q30
+  Fixed v[3];
+  for (int q = 0; q < 3; ++q) {
+    const int16_t(&n)[kContactRackNodes][kContactNodes] = t.contact.node[q];
+    const int i = ct.index, j = cr.index;
+    const int jn = d.steered ? j + 1 : j;
+    // Along travel on both rows (Q7 x Q30 = Q37), then across (Q67 would
+    // not fit: each row rounded to Q37 >> 13 = Q24 first).
+    const int64_t r0 = int64_t{n[j][i]} * (int64_t{kWeightOne} - ft) + int64_t{n[j][i + 1]} * ft;
+    const int64_t r1 = int64_t{n[jn][i]} * (int64_t{kWeightOne} - ft) + int64_t{n[jn][i + 1]} * ft;
+    constexpr int kDrop = kContactFractionBits + kWeightBits - Fixed::kFractionBits;
+    const int64_t a = round_shift(r0, kDrop), b = round_shift(r1, kDrop);  // Q24, |.| < 2^32
+    v[q] = Fixed::from_raw(a + round_shift((b - a) * fr, kWeightBits));
+  }
+  Fixed clamped = travel < d.travel_min ? d.travel_min : travel;
+  clamped = clamped > d.travel_max ? d.travel_max : clamped;
+  return {v[0], v[1] + clamped, v[2], clamped};
+}
+
 Estimate estimate(const CornerTables& t, Fixed travel, Fixed rack) {
   Estimate e;  // every member is set by estimate_into
   estimate_into(t, travel, rack, e);

@@ -13,7 +13,7 @@
 // Coefficients are int32 in Q15.16 (degrees or mm x 2^16).
 //
 // Storage: 6 x 23 x 23 x 4 bytes = 12,696 bytes per corner (<= 16 KiB),
-// and 1,196 for a damper sensor's travel.
+// 1,196 for a damper sensor's travel and 726 for the contact point.
 #pragma once
 
 #include <stdint.h>
@@ -78,6 +78,34 @@ struct DamperTable {
   int32_t coefficients[kDamperRackCoefficients][kDamperCoefficients];  // wheel travel, mm, Q15.16
 };
 
+// The contact point's position over the domain, for the module's ground
+// plane (camber to the road, module/road_plane.hpp): at every other node
+// of the tables (kContactNodes along each axis; one row, rack 0, for a rear
+// corner), exact from the build's node poses, read bilinearly. In the
+// corner frame: X (outboard), Y less the travel (the rise beyond the wheel
+// centre's: R (cos c0 - cos c) and the rounding of the design), Z
+// (forward); int16 in 1/128 mm (+-256 mm).
+constexpr int kContactIntervals = kTravelIntervals / 2;
+constexpr int kContactRackIntervals = kRackIntervals / 2;
+constexpr int kContactNodes = kContactIntervals + 1;
+constexpr int kContactRackNodes = kContactRackIntervals + 1;
+constexpr int kContactFractionBits = 7;
+static_assert(kTravelIntervals % 2 == 0, "the contact table uses every other travel node");
+
+struct ContactTable {
+  int16_t node[3][kContactRackNodes][kContactNodes];  // [x, y - travel, z][rack][travel]
+};
+
+// The contact point at (travel, rack), both clamped to the domain as
+// estimate() clamps them, in the corner frame (mm): x, y, z with y the
+// height above the design ground (the travel added back); and that travel.
+struct ContactPoint {
+  Fixed x, y, z;
+  Fixed travel;  // clamped to the domain
+};
+struct CornerTables;
+ContactPoint contact_point(const CornerTables& t, Fixed travel, Fixed rack);
+
 struct CornerTables {
   Domain domain;
   Fixed travel_step;      // mm between nodes
@@ -92,10 +120,13 @@ struct CornerTables {
   // budget; saturates at 65535).
   uint16_t budget_use_permille;
   DamperTable damper;  // for TravelInput::damper only
+  ContactTable contact;
 };
 
 static_assert(sizeof(int32_t) * (kQuantities * kRackCoefficients * kTravelCoefficients +
-                                 kDamperRackCoefficients * kDamperCoefficients) <= 16 * 1024,
+                                 kDamperRackCoefficients * kDamperCoefficients) +
+                      sizeof(ContactTable) <=
+                  16 * 1024,
               "table storage per steered corner must stay within 16 KiB");
 
 struct Estimate {

@@ -3,6 +3,7 @@
 #include "common/input_error.hpp"
 #include "vehicle/car_file.hpp"
 #include "vehicle/car_tables.hpp"
+#include "vehicle/module_vehicle.hpp"
 
 namespace kingpin::host {
 
@@ -11,7 +12,10 @@ ModuleTables module_tables_from(const std::string& car, const CornerFiles& files
   for (const std::string* f : {&files.front, &files.rear, &files.front_right, &files.rear_right})
     if (!f->empty())
       throw InputError("--car " + car + " and the corner file " + *f + ": give one or the other");
-  return build_module_tables(module_geometries(load_car(car)));
+  const Car c = load_car(car);
+  ModuleTables t = build_module_tables(module_geometries(c));
+  if (const auto v = module_vehicle(c)) t.vehicle = std::make_shared<const module::VehicleGeometry>(*v);
+  return t;
 }
 
 }  // namespace kingpin::host

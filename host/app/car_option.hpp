@@ -8,8 +8,9 @@
 
 namespace kingpin::host {
 
-// `car` empty: from `files`; else from the vehicle file, and `files` must
-// be empty (InputError naming both otherwise).
+// `car` empty: from `files`; else from the vehicle file (with its geometry
+// for camber to the road when it has both axles), and `files` must be
+// empty (InputError naming both otherwise).
 ModuleTables module_tables_from(const std::string& car, const CornerFiles& files);
 
 }  // namespace kingpin::host

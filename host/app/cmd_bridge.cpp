@@ -92,10 +92,12 @@ void add_bridge_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "bridge",
       "Run the real-time core on a SocketCAN interface: RideHeight and RackPosition frames in, "
-      "Alignment, SteeringAxis and ModuleStatus frames out (dbc/kingpin.dbc).");
+      "Alignment, SteeringAxis and ModuleStatus frames out (dbc/kingpin.dbc); with --car also "
+      "RoadCamber and BodyAttitude.");
   cmd->add_option("--iface", o->iface, "CAN interface, e.g. vcan0 or can0")->required();
   cmd->add_option("--car", o->car,
-                  "vehicle file (TOML): its four wheels' tables, instead of --front/--rear/--fr/--rr");
+                  "vehicle file (TOML): its four wheels' tables, instead of --front/--rear/--fr/--rr; with "
+                  "a rear axle also RoadCamber_xx and BodyAttitude every 10 ms (camber to the road)");
   cmd->add_option("--front", o->files.front, "front-left corner geometry (TOML, left-hand)");
   cmd->add_option("--rear", o->files.rear, "rear-left corner geometry (left-hand)");
   cmd->add_option("--fr", o->files.front_right,

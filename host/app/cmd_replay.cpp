@@ -68,7 +68,7 @@ void run(ReplayOptions o) {
   std::optional<OutputFile> plot;
   if (!o.plot.empty()) plot.emplace(o.plot, "--plot", inputs);
   std::ostream& out = file ? file->stream() : standard_output();
-  out << kReplayHeader << '\n';
+  out << kReplayHeader << (tables.vehicle ? kReplayRoadHeader : "") << '\n';
   std::vector<ReplayRow> kept;  // for the plot
   Replayer replay(tables, [&](const ReplayRow& r) {
     out << replay_csv_row(r) << '\n';
@@ -112,12 +112,15 @@ void add_replay_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "replay",
       "Run the real-time core offline over a candump log of sensor frames (e.g. from kingpin sensors "
-      "--out) and write one CSV row per Alignment/SteeringAxis pair it sends.");
+      "--out) and write one CSV row per Alignment/SteeringAxis pair it sends; with --car also the "
+      "corner's camber to the road and the body's roll, pitch and warp (road_camber_deg, road_valid, "
+      "roll_deg, pitch_deg, warp_deg: the module's last RoadCamber and BodyAttitude).");
   cmd->add_option("files", o->positional,
                   "[FRONT.toml [REAR.toml]] LOG: geometry files (instead of --front/--rear), then the log")
       ->required();
   cmd->add_option("--car", o->car,
-                  "vehicle file (TOML): its four wheels' tables, instead of geometry files");
+                  "vehicle file (TOML): its four wheels' tables (and, with a rear axle, its geometry for "
+                  "camber to the road), instead of geometry files");
   cmd->add_option("--front", o->files.front, "front-left corner geometry (TOML, left-hand)");
   cmd->add_option("--rear", o->files.rear, "rear-left corner geometry (left-hand)");
   cmd->add_option("--fr", o->files.front_right,

@@ -122,6 +122,16 @@ void emit_cpp(std::ostream& out, const std::string& name, const std::string& sou
     for (int i = 0; i < tables::kDamperCoefficients; ++i) out << (i ? ", " : "") << dt.coefficients[j][i];
     out << "}";
   }
+  out << "}},\n      {{  // the contact point: x, y - travel, z, Q8.7 mm at every other node\n";
+  for (int q = 0; q < 3; ++q) {
+    out << (q ? ",\n" : "") << "        {";
+    for (int j = 0; j < tables::kContactRackNodes; ++j) {
+      out << (j ? ",\n         " : "") << "{";
+      for (int i = 0; i < tables::kContactNodes; ++i) out << (i ? ", " : "") << t.contact.node[q][j][i];
+      out << "}";
+    }
+    out << "}";
+  }
   out << "}}};\n}();\n\n}  // namespace kingpin::rom\n";
 }
 

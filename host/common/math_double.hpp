@@ -22,6 +22,10 @@ struct Math<double> {
   static double asin_deg(double s) {
     return std::asin(s > 1.0 ? 1.0 : (s < -1.0 ? -1.0 : s)) * kDegPerRad;
   }
+  static void sin_cos_deg(double a, double& s, double& c) {
+    s = std::sin(a / kDegPerRad);
+    c = std::cos(a / kDegPerRad);
+  }
   // Positions are ~1e3 mm, double's resolution there ~1e-13 mm: converge to
   // well below the 1e-9 mm residual promised in the CSV, with room to spare.
   static double newton_tolerance() { return 1e-11; }

@@ -49,6 +49,7 @@ ModuleTables build_module_tables(const CornerGeometries& g) {
 void ModuleTables::apply(module::Module& m) const {
   for (int i = 0; i < 4; ++i) m.set_corner(static_cast<can::Corner>(i), corner[static_cast<size_t>(i)].get());
   m.set_geometry_id(geometry_id);
+  m.set_vehicle(vehicle.get());
 }
 
 }  // namespace kingpin::host

@@ -34,7 +34,10 @@ struct CornerGeometries {
 struct ModuleTables {
   std::array<std::shared_ptr<const tables::CornerTables>, 4> corner;  // FL, FR, RL, RR
   uint16_t geometry_id = 0;
-  // Attaches the tables and the geometry id to `m`.
+  // The car's geometry for camber to the road (from a vehicle file with
+  // both axles; none from corner files).
+  std::shared_ptr<const module::VehicleGeometry> vehicle;
+  // Attaches the tables, the geometry id and the vehicle to `m`.
   void apply(module::Module& m) const;
 };
 

@@ -29,6 +29,8 @@ const char* const kReplayHeader =
     "timestamp,corner,camber_deg,toe_deg,caster_deg,kpi_deg,scrub_mm,trail_mm,valid,sensor_fault,clamped,"
     "rack_stale";
 
+const char* const kReplayRoadHeader = ",road_camber_deg,road_valid,roll_deg,pitch_deg,warp_deg";
+
 std::string replay_csv_row(const ReplayRow& r) {
   using namespace can::signal;
   const can::CanFrame& a = r.alignment;
@@ -39,6 +41,15 @@ std::string replay_csv_row(const ReplayRow& r) {
     line += "," + value_text(*frame, *spec);
   for (const can::SignalSpec* spec : {&kValid, &kSensorFault, &kClamped, &kRackStale})
     line += flag(a, *spec) ? ",1" : ",0";
+  if (!r.road_columns) return line;
+  if (r.road)
+    line += "," + value_text(*r.road, kRoadCamber) + (flag(*r.road, kValid) ? ",1" : ",0");
+  else
+    line += ",,";
+  if (r.attitude)
+    for (const can::SignalSpec* spec : {&kRoll, &kPitch, &kWarp}) line += "," + value_text(*r.attitude, *spec);
+  else
+    line += ",,,";
   return line;
 }
 
@@ -53,6 +64,7 @@ ReplayDecoded decode_replay_row(const ReplayRow& r) {
 Replayer::Replayer(const ModuleTables& tables, std::function<void(const ReplayRow&)> on_row)
     : module_(*this, *this), on_row_(std::move(on_row)) {
   tables.apply(module_);
+  road_columns_ = tables.vehicle != nullptr;
 }
 
 void Replayer::tick_at(uint64_t t) {
@@ -92,8 +104,12 @@ bool Replayer::send(const can::CanFrame& f) {
     if (pending_[c]) {
       pending_[c] = false;
       ++rows_[c];
-      on_row_({now_us_, static_cast<int>(c), alignment_[c], f});
+      on_row_({now_us_, static_cast<int>(c), alignment_[c], f, road_columns_, road_[c], attitude_});
     }
+  } else if (f.id >= can::kRoadCamberId && f.id < can::kRoadCamberId + can::kCorners) {
+    road_[f.id - can::kRoadCamberId] = f;
+  } else if (f.id == can::kBodyAttitudeId) {
+    attitude_ = f;
   } else if (f.id == can::kModuleStatusId) {
     has_status_ = true;
     last_state_ = static_cast<uint8_t>(

@@ -9,12 +9,15 @@
 // its clock jumps to the next frame (where each silent corner reports once
 // more), so a day-long gap is a few rows, not millions. Extended frames
 // are not offered (the bridge's kernel filter passes standard ones only).
-// Every Alignment_xx / SteeringAxis_xx pair the module sends is one row.
+// Every Alignment_xx / SteeringAxis_xx pair the module sends is one row;
+// with the car's geometry (--car) the row also carries the corner's last
+// RoadCamber_xx and the last BodyAttitude the module sent before it.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "canlog/candump_log.hpp"
@@ -32,11 +35,17 @@ struct ReplayRow {
   int corner;                  // 0..3: FL, FR, RL, RR
   can::CanFrame alignment;     // as the module sent them
   can::CanFrame steering;
+  bool road_columns = false;  // the module has the car's geometry
+  std::optional<can::CanFrame> road;      // the corner's last RoadCamber_xx
+  std::optional<can::CanFrame> attitude;  // the last BodyAttitude
 };
 
 // The CSV of rows: the header, and a row's values decoded from its frames
 // (exact decimals at the DBC's resolution, flags 0/1).
 extern const char* const kReplayHeader;  // timestamp,corner,camber_deg,...,rack_stale
+// With the car's geometry, after those: camber to the road and the body's
+// attitude (empty before the module's first road frames).
+extern const char* const kReplayRoadHeader;  // ,road_camber_deg,road_valid,roll_deg,pitch_deg,warp_deg
 std::string replay_csv_row(const ReplayRow& row);
 
 struct ReplayDecoded {  // a row's values as numbers, for plots and tests
@@ -78,6 +87,9 @@ class Replayer final : public module::FrameSink, public module::Clock {
   uint64_t long_gaps_ = 0;
   std::array<bool, 4> pending_ = {};
   std::array<can::CanFrame, 4> alignment_ = {};
+  bool road_columns_ = false;
+  std::array<std::optional<can::CanFrame>, 4> road_ = {};
+  std::optional<can::CanFrame> attitude_;
   std::array<uint64_t, 4> rows_ = {};
   bool has_status_ = false;
   uint8_t last_state_ = 0;

@@ -261,6 +261,40 @@ int kingpin::board::image_main() {
     damper_worst = one > damper_worst ? one : damper_worst;
   }
   const size_t frame_stack = board::stack_used();
+  // Camber to the road: a four-corner module with the car's geometry (FS
+  // car-like: 1,200 / 1,160 mm tracks, 1,530 mm apart), the rear corners
+  // damper sensors (the wheel travel from the damper table at the tick
+  // too: the worst case). Every tick here sends the five road frames, each
+  // tenth ModuleStatus too; the worst tick over a second of cycles.
+  kingpin::module::VehicleGeometry car = {};
+  for (int i = 0; i < 4; ++i)
+    car.corner[i] = {i < 2 ? F() : F::from_int(-1530), F::from_int(i < 2 ? 600 : 580), F()};
+  car.axle_spacing = F::from_int(1530);
+  kingpin::module::Module road(bus, clock);
+  road.set_corner(kingpin::can::Corner::FL, &g_tables);
+  road.set_corner(kingpin::can::Corner::FR, &g_tables);
+  road.set_corner(kingpin::can::Corner::RL, &g_damper_tables);
+  road.set_corner(kingpin::can::Corner::RR, &g_damper_tables);
+  road.set_vehicle(&car);
+  uint64_t road_worst = 0;
+  uint64_t road_sum = 0;
+  for (uint32_t i = 0; i < 100; ++i) {
+    clock.set(uint64_t{3000000} + uint64_t{i} * 10000u);
+    const uint8_t c = static_cast<uint8_t>(i & 15u);
+    road.on_frame(kingpin::can::encode_sensor(kingpin::can::kRackPositionId,
+                                              static_cast<int32_t>(i % 7) * 500 - 1500, 0, c));
+    for (uint32_t k = 0; k < 4; ++k)
+      road.on_frame(kingpin::can::encode_sensor(kingpin::can::kRideHeightId + k,
+                                                static_cast<int32_t>((i * 37 + k * 911) % 9000) - 4500,
+                                                0, c));
+    t0 = board::ticks();
+    road.tick();
+    const uint64_t one = instructions_since(t0);
+    road_sum += one;
+    road_worst = one > road_worst ? one : road_worst;
+  }
+  report("road_tick_worst_instructions", road_worst);
+  report("road_tick_mean_instructions", road_sum / 100);
   report("frame_to_two_frames_instructions", mean);
   report("frame_to_two_frames_worst_instructions", worst);
   report("frame_to_two_frames_damper_worst_instructions", damper_worst);

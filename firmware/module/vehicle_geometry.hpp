@@ -1,0 +1,25 @@
+// What the module needs of the whole car to relate its four corners: where
+// each corner's frame sits on the body, and how far apart the axles are.
+// Given with Module::set_vehicle(); without it (corner files alone) the
+// module has no ground plane and sends no RoadCamber or BodyAttitude.
+// The host fills it from a vehicle file (host/vehicle/module_vehicle.hpp);
+// every value is the vehicle solver's own (vehicle/car.hpp).
+#pragma once
+
+#include "can/messages.hpp"
+#include "fixed/fixed.hpp"
+
+namespace kingpin::module {
+
+struct VehicleCorner {
+  fixed::Fixed forward;        // body x (ISO 8855, forward) of the corner's origin, its design contact patch, mm
+  fixed::Fixed lateral;        // |body y| of it (> 0), mm
+  fixed::Fixed ground_offset;  // its design height above the ground (within 1 mm, taken as on it), mm
+};
+
+struct VehicleGeometry {
+  VehicleCorner corner[can::kCorners];  // FL, FR, RL, RR
+  fixed::Fixed axle_spacing;  // front axle x - rear axle x (each the mean of its wheel centres'), mm (> 0)
+};
+
+}  // namespace kingpin::module
