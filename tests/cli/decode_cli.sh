@@ -43,9 +43,9 @@ LOG
 "$kingpin" decode "$work/hand.log" >"$work/hand.csv" 2>"$work/hand.err"
 check "decode exits 0" test $? -eq 0
 check "header: the fixed columns, then each DBC signal name once in DBC order" \
-  test "$(head -n 1 "$work/hand.csv")" = "timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Travel,SensorStatus,Rack,Camber,Toe,Caster,Valid,SensorFault,Clamped,RackStale,KPI,Scrub,Trail,CrcErrors,CounterErrors,Timeouts,DroppedFrames,GeometryId,State,ConfigFL,ConfigFR,ConfigRL,ConfigRR,BudgetUseFL,BudgetUseFR,BudgetUseRL,BudgetUseRR,DamperFL,DamperFR,DamperRL,DamperRR"
-check "one row per frame, 39 fields each" \
-  test "$(awk -F, '{ print NF }' "$work/hand.csv" | sort -u)" = 39 -a "$(wc -l <"$work/hand.csv")" -eq 11
+  test "$(head -n 1 "$work/hand.csv")" = "timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Travel,SensorStatus,Rack,Camber,Toe,Caster,Valid,SensorFault,Clamped,RackStale,KPI,Scrub,Trail,RoadCamber,Roll,Pitch,Warp,CrcErrors,CounterErrors,Timeouts,DroppedFrames,GeometryId,State,ConfigFL,ConfigFR,ConfigRL,ConfigRR,BudgetUseFL,BudgetUseFR,BudgetUseRL,BudgetUseRR,DamperFL,DamperFR,DamperRL,DamperRR"
+check "one row per frame, 43 fields each" \
+  test "$(awk -F, '{ print NF }' "$work/hand.csv" | sort -u)" = 43 -a "$(wc -l <"$work/hand.csv")" -eq 11
 # 0x04D2 = 1234 -> 12.34 mm; the brief's example frame, CRC 0x66.
 check "RideHeight_FL 0x04D2: 12.34 mm, counter 0, first" \
   test "$(head8 "$work/hand.csv" 1) $(filled "$work/hand.csv" 1)" = \

@@ -161,6 +161,39 @@ void steering_frames() {
   }
 }
 
+// RoadCamber_xx and BodyAttitude: every signal 0.001 deg, the values of
+// the Alignment's Camber and Caster columns (edges, rounding, saturation).
+void road_frames() {
+  const unsigned n = static_cast<unsigned>(sizeof kAlignmentValues / sizeof kAlignmentValues[0]);
+  for (unsigned corner = 0; corner < can::kCorners; ++corner) {
+    for (unsigned i = 0; i < n; ++i) {
+      const Triple& v = kAlignmentValues[(i + corner) % n];
+      can::RoadCamberOut m;
+      m.camber_deg = parse_fixed(v.a);
+      m.valid = (i & 1u) != 0;
+      m.clamped = (i & 2u) != 0;
+      const unsigned counter = i * 5 + corner;
+      const can::CanFrame f =
+          can::encode_road_camber(static_cast<can::Corner>(corner), m, static_cast<uint8_t>(counter));
+      print_frame(f, kv("RoadCamber", v.a) + " " + kv("Valid", i & 1u) + " " + kv("Clamped", (i >> 1) & 1u) +
+                         " " + kv("Counter", counter));
+    }
+  }
+  for (unsigned i = 0; i < n; ++i) {
+    const Triple& v = kAlignmentValues[i];
+    const Triple& w = kAlignmentValues[(i + 3) % n];
+    can::BodyAttitudeOut m;
+    m.roll_deg = parse_fixed(v.a);
+    m.pitch_deg = parse_fixed(v.c);
+    m.warp_deg = parse_fixed(w.a);
+    m.valid = (i & 1u) != 0;
+    m.clamped = (i & 2u) != 0;
+    const can::CanFrame f = can::encode_body_attitude(m, static_cast<uint8_t>(i));
+    print_frame(f, kv("Roll", v.a) + " " + kv("Pitch", v.c) + " " + kv("Warp", w.a) + " " +
+                       kv("Valid", i & 1u) + " " + kv("Clamped", (i >> 1) & 1u) + " " + kv("Counter", i));
+  }
+}
+
 void module_status_frames() {
   struct Sample {
     unsigned crc, counter_err, timeouts, dropped, geometry;
@@ -252,6 +285,7 @@ int main() {
   sensor_frames(can::kRackPositionId, "Rack", can::signal::kRack, 7);
   alignment_frames();
   steering_frames();
+  road_frames();
   module_status_frames();
   module_config_frames();
   return failures == 0 ? 0 : 1;

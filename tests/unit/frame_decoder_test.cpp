@@ -52,7 +52,7 @@ std::string field(const std::string& row, int i) {
 
 const char* const kColumns =
     "timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Travel,SensorStatus,Rack,Camber,Toe,"
-    "Caster,Valid,SensorFault,Clamped,RackStale,KPI,Scrub,Trail,CrcErrors,CounterErrors,Timeouts,"
+    "Caster,Valid,SensorFault,Clamped,RackStale,KPI,Scrub,Trail,RoadCamber,Roll,Pitch,Warp,CrcErrors,CounterErrors,Timeouts,"
     "DroppedFrames,GeometryId,State,ConfigFL,ConfigFR,ConfigRL,ConfigRR,BudgetUseFL,BudgetUseFR,"
     "BudgetUseRL,BudgetUseRR,DamperFL,DamperFR,DamperRL,DamperRR";
 
@@ -71,7 +71,7 @@ TEST(FrameDecoder, SensorFrameValuesAndCounters) {
   FrameDecoder d(dbc);
   // Travel -12.34 mm = raw -1234, status 0, counter 5.
   const std::string first = d.row(logged(fake_bus::ref_sensor_frame(0x120, -1234, 0, 5)));
-  STRCMP_EQUAL("1.000000,vcan0,0x120,RideHeight_FL,8,1,5,first,-12.34,0,,,,,,,,,,,,,,,,,,,,,,,,,,,,,", first.c_str());
+  STRCMP_EQUAL("1.000000,vcan0,0x120,RideHeight_FL,8,1,5,first,-12.34,0,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,", first.c_str());
   // The same counter again: repeated; then 7: one frame missed; then 8: ok.
   STRCMP_EQUAL("repeated", field(d.row(logged(fake_bus::ref_sensor_frame(0x120, 0, 0, 5))), 7).c_str());
   STRCMP_EQUAL("jumped 1", field(d.row(logged(fake_bus::ref_sensor_frame(0x120, 0, 0, 7))), 7).c_str());
@@ -112,7 +112,7 @@ TEST(FrameDecoder, AlignmentValuesAreExactAtTheirResolution) {
   fake_bus::ref_put(f.data, 52, 1, 1);
   fake_bus::ref_put(f.data, 54, 1, 1);
   f.data[7] = fake_bus::ref_e2e_crc(f.id, f.data);
-  STRCMP_EQUAL("2.5,can1,0x221,Alignment_FR,8,1,3,first,,,,-1.234,0.014,4.500,1,0,1,0,,,,,,,,,,,,,,,,,,,,,",
+  STRCMP_EQUAL("2.5,can1,0x221,Alignment_FR,8,1,3,first,,,,-1.234,0.014,4.500,1,0,1,0,,,,,,,,,,,,,,,,,,,,,,,,,",
                [&] {
                  LogFrame l = logged(f, "2.5");
                  l.iface = "can1";
@@ -125,7 +125,7 @@ TEST(FrameDecoder, UnknownIdsAndShortFrames) {
   const DbcFile dbc = project_dbc();
   FrameDecoder d(dbc);
   const CanFrame unknown = {0x7FF, 2, {0xAA, 0xBB, 0, 0, 0, 0, 0, 0}};
-  STRCMP_EQUAL("1.000000,vcan0,0x7FF,,2,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,", d.row(logged(unknown)).c_str());
+  STRCMP_EQUAL("1.000000,vcan0,0x7FF,,2,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,", d.row(logged(unknown)).c_str());
   LogFrame ext = logged({0x120, 8, {0, 0, 0, 0, 0, 0, 0, 0}});
   ext.extended = true;  // extended 0x00000120 is not RideHeight_FL
   STRCMP_EQUAL("1.000000,vcan0,0x00000120,,8", head(d.row(ext), 5).c_str());
