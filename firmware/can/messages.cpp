@@ -220,16 +220,25 @@ CanFrame encode_steering_axis(Corner c, const SteeringAxisOut& m, uint8_t counte
   return protected_frame(kSteeringAxisId + static_cast<uint32_t>(c), p, counter);
 }
 
+// The road signals scale as Camber: one raw_of() for all (flash).
+constexpr bool scales_as_camber(const SignalSpec& s) {
+  return s.length == kCamber.length && s.is_signed && s.factor_num == kCamber.factor_num &&
+         s.factor_den == kCamber.factor_den && !s.min_reserved;
+}
+static_assert(scales_as_camber(kRoadCamber) && scales_as_camber(kRoll) && scales_as_camber(kPitch) &&
+                  scales_as_camber(kWarp),
+              "the road signals are encoded by raw_of<kCamber>");
+
 CanFrame encode_road_camber(Corner c, const RoadCamberOut& m, uint8_t counter) {
-  const uint64_t p = field<kRoadCamber>(static_cast<uint32_t>(raw_of<kRoadCamber>(m.camber_deg))) |
+  const uint64_t p = field<kRoadCamber>(static_cast<uint32_t>(raw_of<kCamber>(m.camber_deg))) |
                      flag<kValid>(m.valid) | flag<kClamped>(m.clamped);
   return protected_frame(kRoadCamberId + static_cast<uint32_t>(c), p, counter);
 }
 
 CanFrame encode_body_attitude(const BodyAttitudeOut& m, uint8_t counter) {
-  const uint64_t p = field<kRoll>(static_cast<uint32_t>(raw_of<kRoll>(m.roll_deg))) |
-                     field<kPitch>(static_cast<uint32_t>(raw_of<kPitch>(m.pitch_deg))) |
-                     field<kWarp>(static_cast<uint32_t>(raw_of<kWarp>(m.warp_deg))) |
+  const uint64_t p = field<kRoll>(static_cast<uint32_t>(raw_of<kCamber>(m.roll_deg))) |
+                     field<kPitch>(static_cast<uint32_t>(raw_of<kCamber>(m.pitch_deg))) |
+                     field<kWarp>(static_cast<uint32_t>(raw_of<kCamber>(m.warp_deg))) |
                      flag<kValid>(m.valid) | flag<kClamped>(m.clamped);
   return protected_frame(kBodyAttitudeId, p, counter);
 }

@@ -142,46 +142,44 @@ Fixed asin_deg(Fixed s) {
 
 namespace {
 
-constexpr int64_t kQ30 = int64_t{1} << 30;
+constexpr uint64_t kQ30 = uint64_t{1} << 30;
 
-// a * b / 2^30 rounded to nearest (ties up), |a|, |b| < 2^31.5.
-constexpr int64_t mul_q30(int64_t a, int64_t b) { return asr(a * b + (kQ30 >> 1), 30); }
+// a * b / 2^30 rounded to nearest, a, b < 2^31.5.
+[[gnu::noinline]] uint64_t mul_q30(uint64_t a, uint64_t b) { return (a * b + (kQ30 >> 1)) >> 30; }
 
 // 1 / (2k (2k + 1)) and 1 / ((2k + 1)(2k + 2)), k = 5 .. 1, in Q30: the
 // factors of the nested Taylor series
 //   sin x = x (1 - x^2/6 (1 - x^2/20 (... (1 - x^2/110))))
 //   cos x = 1 - x^2/2 (1 - x^2/12 (... (1 - x^2/132)))
-constexpr int64_t kSinFactors[5] = {9761289, 14913081, 25565282, 53687091, 178956971};
-constexpr int64_t kCosFactors[5] = {8134408, 11930465, 19173961, 35791394, 89478485};
-constexpr int64_t kRadPerDegQ32 = 74961321;  // pi/180 * 2^32
+// each bracket in (0, 1] for |x| <= pi/2, so all of it unsigned.
+constexpr uint32_t kSinFactors[5] = {9761289, 14913081, 25565282, 53687091, 178956971};
+constexpr uint32_t kCosFactors[5] = {8134408, 11930465, 19173961, 35791394, 89478485};
+constexpr uint64_t kRadPerDegQ32 = 74961321;  // pi/180 * 2^32
+
+// The bracket of a nested series in x^2 (Q30) with five factors.
+uint64_t nested(uint64_t x2, const uint32_t (&factor)[5]) {
+  uint64_t r = kQ30;
+  for (uint32_t f : factor) r = kQ30 - mul_q30(mul_q30(x2, r), f);
+  return r;
+}
+
+Fixed q30_to_fixed(uint64_t v, bool negative) {  // rounded to Q24
+  const int64_t m = static_cast<int64_t>((v + 32u) >> 6);
+  return Fixed::from_raw(negative ? -m : m);
+}
 
 }  // namespace
 
 void sin_cos_deg(Fixed deg, Fixed& sine, Fixed& cosine) {
-  // Fold into [-90, 90]: sin(180 - a) = sin a, cos(180 - a) = -cos a.
-  const int64_t quarter = int64_t{90} * Fixed::kOne;
-  int64_t a = deg.raw();
-  if (a > 3 * quarter) a = 3 * quarter;
-  if (a < -3 * quarter) a = -3 * quarter;
-  bool flip = false;
-  if (a > quarter) {
-    a = 2 * quarter - a;
-    flip = true;
-  } else if (a < -quarter) {
-    a = -2 * quarter - a;
-    flip = true;
-  }
-  const int64_t x = asr(a * kRadPerDegQ32 + (int64_t{1} << 25), 26);  // rad, Q30, |x| <= pi/2
-  const int64_t x2 = mul_q30(x, x);
-  int64_t rs = kQ30, rc = kQ30;
-  for (int k = 0; k < 5; ++k) {
-    rs = kQ30 - mul_q30(mul_q30(x2, rs), kSinFactors[k]);
-    rc = kQ30 - mul_q30(mul_q30(x2, rc), kCosFactors[k]);
-  }
-  const int64_t s = mul_q30(x, rs);
-  const int64_t c = kQ30 - asr(mul_q30(x2, rc) + 1, 1);
-  sine = Fixed::from_raw(asr(s + 32, 6));  // Q30 -> Q24, rounded
-  cosine = Fixed::from_raw(asr((flip ? -c : c) + 32, 6));
+  // Clamped to [-90, 90]; sin is odd and cos even, so the series run on |a|.
+  const uint64_t quarter = uint64_t{90} * Fixed::kOne;
+  uint64_t a = magnitude(deg.raw());
+  if (a > quarter) a = quarter;
+  const uint64_t x = (a * kRadPerDegQ32 + (uint64_t{1} << 25)) >> 26;  // rad, Q30
+  const uint64_t x2 = mul_q30(x, x);
+  sine = q30_to_fixed(mul_q30(x, nested(x2, kSinFactors)), deg.raw() < 0);
+  const uint64_t drop = (mul_q30(x2, nested(x2, kCosFactors)) + 1) >> 1;  // 1 - cos, may round past 1 at 90
+  cosine = q30_to_fixed(drop >= kQ30 ? 0 : kQ30 - drop, false);
 }
 
 }  // namespace kingpin::fixed

@@ -6,7 +6,7 @@
 //   sqrt       within 0.5 LSB (correctly rounded) for every input
 //   atan2_deg  within 2 LSB (1.2e-7 deg) for every direction and magnitude
 //   asin_deg   within 2 LSB of asin of the exact input, for every input
-//   sin_cos_deg within 2 LSB for |angle| <= 270 deg
+//   sin_cos_deg within 2 LSB for |angle| <= 90 deg
 #pragma once
 
 #include "fixed/fixed.hpp"
@@ -24,9 +24,10 @@ Fixed atan2_deg(Fixed y, Fixed x);
 // asin(s) in degrees for s clamped to [-1, 1].
 Fixed asin_deg(Fixed s);
 
-// sin and cos of an angle in degrees, |a| <= 270 (beyond, as at +-270):
-// folded into [-90, 90], then Taylor series to x^11 and x^12 in Q30
-// integers; within 2 LSB of the C library (tests/unit/fixed_math_test.cpp).
+// sin and cos of an angle in degrees, |a| <= 90 (beyond, as at +-90: the
+// camber and toe it is for are far inside): Taylor series to x^11 and x^12
+// in Q30 integers; within 2 LSB of the C library
+// (tests/unit/fixed_math_test.cpp).
 void sin_cos_deg(Fixed deg, Fixed& sine, Fixed& cosine);
 
 }  // namespace kingpin::fixed

@@ -30,10 +30,15 @@ namespace kingpin {
 // One wheel as the plane needs it: where its corner frame sits on the body
 // and its state.
 template <typename T>
+struct RoadPlacement {
+  T forward;        // body x (ISO 8855, forward) of the corner's origin, its design contact patch, mm
+  T lateral;        // |body y| of it (> 0), mm
+  T ground_offset;  // its design height above the ground (within 1 mm, taken as on it), mm
+};
+
+template <typename T>
 struct RoadWheel {
-  T forward;        // body x of the corner origin (its design contact patch), mm
-  T lateral;        // |body y| of it, mm
-  T ground_offset;  // its design height above the ground, mm (taken as on it)
+  RoadPlacement<T> place;
   Vec3<T> contact;  // the contact point in the corner frame, mm
   T travel;         // the corner's wheel travel, mm
   T camber_deg;
@@ -47,44 +52,74 @@ struct RoadPose {
   T road_camber_deg[4];  // FL, FR, RL, RR
 };
 
+namespace detail {
+
+// a * b, a + b, a - b out of line: the core's Fixed arithmetic (a
+// saturating 64-bit sum is ~40 bytes on a Cortex-M3) is inlined wherever it
+// is written, and this function writes many of them (flash).
+template <typename T>
+[[gnu::noinline]] T times(const T& a, const T& b) {
+  return a * b;
+}
+template <typename T>
+[[gnu::noinline]] T plus(const T& a, const T& b) {
+  return a + b;
+}
+template <typename T>
+[[gnu::noinline]] T minus(const T& a, const T& b) {
+  return a - b;
+}
+// Where the wheel's contact patch is on the body (ISO 8855): its corner
+// frame's origin plus the contact point, x forward, y outboard, z above
+// the ground.
+template <typename T>
+[[gnu::noinline]] Vec3<T> patch_on_body(const RoadWheel<T>& w) {
+  return {plus(w.contact.z, w.place.forward), plus(w.contact.x, w.place.lateral),
+          minus(w.contact.y, w.place.ground_offset)};
+}
+
+}  // namespace detail
+
 // The wheels in the CAN order FL, FR, RL, RR; `axle_spacing` = x_f - x_r
 // (mm, > 0).
 template <typename T>
 RoadPose<T> road_pose(const RoadWheel<T> (&w)[4], const T& axle_spacing) {
+  using detail::minus;
+  using detail::plus;
+  using detail::times;
   const T one = Math<T>::from_int(1);
-  const T two = Math<T>::from_int(2);
   RoadPose<T> out = {};
-  const T rise = (w[0].travel + w[1].travel - w[2].travel - w[3].travel) / two;
-  out.pitch_deg = Math<T>::atan2_deg(rise, axle_spacing);
-  const T tan_pitch = rise / axle_spacing;
-  const T cos_pitch = one / Math<T>::sqrt(one + tan_pitch * tan_pitch);
-  const T sin_pitch = tan_pitch * cos_pitch;
+  // Twice the mean travels' difference over twice the spacing.
+  const T rise = minus(plus(w[0].travel, w[1].travel), plus(w[2].travel, w[3].travel));
+  const T run = plus(axle_spacing, axle_spacing);
+  out.pitch_deg = Math<T>::atan2_deg(rise, run);
+  const T tan_pitch = rise / run;
+  const T cos_pitch = one / Math<T>::sqrt(plus(one, times(tan_pitch, tan_pitch)));
+  const T n_forward = -times(tan_pitch, cos_pitch);  // -sin(pitch)
   for (int a = 0; a < 2; ++a) {
-    const RoadWheel<T>& l = w[2 * a];
-    const RoadWheel<T>& r = w[2 * a + 1];
-    const T vx = (l.contact.z + l.forward) - (r.contact.z + r.forward);
-    const T vy = (l.contact.x + l.lateral) + (r.contact.x + r.lateral);
-    const T vz = (l.contact.y - l.ground_offset) - (r.contact.y - r.ground_offset);
-    const T rho = Math<T>::sqrt(vy * vy + vz * vz);
+    // v = G_L - G_R; a right patch's y is minus its outboard distance.
+    const Vec3<T> l = detail::patch_on_body(w[2 * a]);
+    const Vec3<T> r = detail::patch_on_body(w[2 * a + 1]);
+    const T vx = minus(l.x, r.x), vy = plus(l.y, r.y), vz = minus(l.z, r.z);
+    const T rho = Math<T>::sqrt(plus(times(vy, vy), times(vz, vz)));
     const T ey = vy / rho, ez = vz / rho;
-    const T x = tan_pitch * (vx / rho);
-    const T y = Math<T>::sqrt(one - x * x);
-    const T sin_roll = x * ey - y * ez;
-    const T cos_roll = x * ez + y * ey;
+    const T x = times(tan_pitch, vx / rho);
+    const T y = Math<T>::sqrt(minus(one, times(x, x)));
+    const T sin_roll = minus(times(x, ey), times(y, ez));
+    const T cos_roll = plus(times(x, ez), times(y, ey));
     out.roll_deg[a] = Math<T>::atan2_deg(sin_roll, cos_roll);
     // The ground's normal in the corners' frames (X outboard, Y up, Z
-    // forward): lateral part + for the left, - for the right.
-    const T n_lateral = sin_roll * cos_pitch;
-    const T n_up = cos_roll * cos_pitch;
-    const T n_forward = Math<T>::from_int(0) - sin_pitch;
+    // forward): its lateral part + for the left, - for the right.
+    const T n_lateral = times(sin_roll, cos_pitch);
+    const T n_up = times(cos_roll, cos_pitch);
     for (int side = 0; side < 2; ++side) {
       const RoadWheel<T>& k = w[2 * a + side];
       T sc = one, cc = one, st = one, ct = one;
       Math<T>::sin_cos_deg(k.camber_deg, sc, cc);
       Math<T>::sin_cos_deg(k.toe_deg, st, ct);
-      const T nx = side == 0 ? n_lateral : Math<T>::from_int(0) - n_lateral;
-      const T u = cc * (nx * ct + n_forward * st) - n_up * sc;  // s . n
-      out.road_camber_deg[2 * a + side] = Math<T>::from_int(0) - Math<T>::asin_deg(u);
+      const T nx = side == 0 ? n_lateral : -n_lateral;
+      const T u = minus(times(cc, plus(times(nx, ct), times(n_forward, st))), times(n_up, sc));  // s . n
+      out.road_camber_deg[2 * a + side] = -Math<T>::asin_deg(u);
     }
   }
   return out;

@@ -1,7 +1,7 @@
 #include "module/module.hpp"
 
-#include "kinematics/road_plane.hpp"
 #include "fixed/fixed_math.hpp"
+#include "kinematics/road_plane.hpp"
 #include "tables/corner_tables.hpp"
 
 namespace kingpin::module {
@@ -54,9 +54,7 @@ bool Module::set_vehicle(const VehicleGeometry* v) {
   vehicle_ = nullptr;
   road_started_ = false;
   if (v == nullptr) return true;
-  if (!(v->axle_spacing > Fixed())) return false;
-  for (const VehicleCorner& c : v->corner)
-    if (!(c.lateral > Fixed())) return false;
+  if (!(v->axle_spacing > Fixed())) return false;  // the pitch divides by it
   vehicle_ = v;
   return true;
 }
@@ -250,7 +248,7 @@ bool Module::corner_valid(int i, uint64_t now) const {
 // RoadCamber_FL .. _RR and BodyAttitude from the four corners' last
 // estimates: once per 10 ms, not per frame, since the plane needs all four.
 void Module::send_road(uint64_t now) {
-  RoadWheel<Fixed> w[can::kCorners] = {};
+  RoadWheel<Fixed> w[can::kCorners];
   bool all = true, valid = true, clamped = false;
   for (int i = 0; i < can::kCorners; ++i) {
     const CornerState& c = corners_[i];
@@ -260,15 +258,15 @@ void Module::send_road(uint64_t now) {
     }
     valid = valid && corner_valid(i, now);
     clamped = clamped || c.last.travel_clamped || c.last.rack_clamped;
+    RoadWheel<Fixed>& k = w[i];
     bool beyond = false;
-    const Fixed travel = tables::wheel_travel(*c.tables, c.reading, c.rack, beyond);
-    const tables::ContactPoint cp = tables::contact_point(*c.tables, travel, c.rack);
-    const VehicleCorner& v = vehicle_->corner[i];
-    w[i] = {v.forward,  v.lateral,  v.ground_offset, {cp.x, cp.y, cp.z}, cp.travel,
-            c.last.value[tables::kCamber], c.last.value[tables::kToe]};
+    k.place = vehicle_->corner[i];
+    k.travel = tables::wheel_travel(*c.tables, c.reading, c.rack, beyond);
+    tables::contact_point(*c.tables, k.travel, c.rack, k.contact);
+    k.camber_deg = c.last.value[tables::kCamber];
+    k.toe_deg = c.last.value[tables::kToe];
   }
-  RoadPose<Fixed> p = {};
-  if (all) p = road_pose(w, vehicle_->axle_spacing);
+  const RoadPose<Fixed> p = all ? road_pose(w, vehicle_->axle_spacing) : RoadPose<Fixed>{};
   valid = valid && all;
   for (int i = 0; i < can::kCorners; ++i) {
     CornerState& c = corners_[i];
@@ -276,8 +274,8 @@ void Module::send_road(uint64_t now) {
     send(can::encode_road_camber(static_cast<can::Corner>(i), r, c.road_counter));
     c.road_counter = static_cast<uint8_t>((c.road_counter + 1) & 0x0Fu);
   }
-  const can::BodyAttitudeOut b = {half(p.roll_deg[0] + p.roll_deg[1]), p.pitch_deg,
-                                  p.roll_deg[0] - p.roll_deg[1], valid, clamped};
+  const can::BodyAttitudeOut b = {half(detail::plus(p.roll_deg[0], p.roll_deg[1])), p.pitch_deg,
+                                  detail::minus(p.roll_deg[0], p.roll_deg[1]), valid, clamped};
   send(can::encode_body_attitude(b, attitude_counter_));
   attitude_counter_ = static_cast<uint8_t>((attitude_counter_ + 1) & 0x0Fu);
 }

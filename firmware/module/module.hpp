@@ -76,7 +76,7 @@ class Module {
   // fresh): the plane needs them all; Clamped when any corner's estimate
   // was. Until every corner has had an estimate the values are 0, Valid 0.
   // `vehicle` must outlive the module; false (and none) when its axle
-  // spacing or a lateral position is not positive.
+  // spacing is not positive.
   bool set_vehicle(const VehicleGeometry* vehicle);
 
   void on_frame(const can::CanFrame& frame);

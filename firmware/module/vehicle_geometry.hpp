@@ -8,14 +8,12 @@
 
 #include "can/messages.hpp"
 #include "fixed/fixed.hpp"
+#include "kinematics/road_plane.hpp"
 
 namespace kingpin::module {
 
-struct VehicleCorner {
-  fixed::Fixed forward;        // body x (ISO 8855, forward) of the corner's origin, its design contact patch, mm
-  fixed::Fixed lateral;        // |body y| of it (> 0), mm
-  fixed::Fixed ground_offset;  // its design height above the ground (within 1 mm, taken as on it), mm
-};
+// Where a corner's frame sits on the body (kinematics/road_plane.hpp).
+using VehicleCorner = RoadPlacement<fixed::Fixed>;
 
 struct VehicleGeometry {
   VehicleCorner corner[can::kCorners];  // FL, FR, RL, RR

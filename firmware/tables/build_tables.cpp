@@ -21,10 +21,11 @@ bool to_table(Fixed v, int32_t& out) {
   return true;
 }
 
-// Q39.24 -> the contact table's Q7 int16, rounded; false when it does not fit.
-bool to_contact(Fixed v, int16_t& out) {
+// v - less (Q39.24, both within the coordinate range: no overflow) -> the
+// contact table's Q7 int16, rounded; false when it does not fit.
+bool to_contact(Fixed v, Fixed less, int16_t& out) {
   constexpr int kDrop = Fixed::kFractionBits - kContactFractionBits;
-  const int64_t raw = v.raw();
+  const int64_t raw = v.raw() - less.raw();
   const int64_t half = int64_t{1} << (kDrop - 1);
   const int64_t q = raw >= 0 ? (raw + half) >> kDrop : -((-raw + half) >> kDrop);
   if (q > INT16_MAX || q < -INT16_MAX) return false;
@@ -196,9 +197,10 @@ struct NodeVisit {
       if (!to_table(v[q], t.coefficients[q][row][col])) return BuildStatus::out_of_range;
     if (i % 2 == 0 && j % 2 == 0) {
       const Vec3<Fixed>& cp = a.contact_point;
-      const Fixed xyz[3] = {cp.x, cp.y - at.travel, cp.z};
+      const Fixed xyz[3] = {cp.x, cp.y, cp.z};
       for (int q = 0; q < 3; ++q)
-        if (!to_contact(xyz[q], t.contact.node[q][j / 2][i / 2])) return BuildStatus::out_of_range;
+        if (!to_contact(xyz[q], q == 1 ? at.travel : Fixed(), t.contact.node[q][j / 2][i / 2]))
+          return BuildStatus::out_of_range;
     }
     const bool damper_row = t.domain.input == TravelInput::damper && j % 2 == 0;
     int32_t* const lengths = damper_row ? t.damper.coefficients[j / 2 + 1] : nullptr;

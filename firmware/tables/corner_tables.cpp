@@ -111,13 +111,15 @@ struct Cell {
   int index;
   uint32_t fraction;
   bool clamped;
+  Fixed x;  // clamped
 };
 
 // (x - min) * inv_step is formed exactly as a 64-bit Q48 product: for tables
 // from build_tables it is at most about intervals x 2^48 < 2^53. Unsigned,
 // so any other table gives a bounded wrong cell, never undefined behaviour.
-Cell locate(Fixed x, Fixed min, Fixed max, Fixed inv_step, int intervals) {
-  Cell c = {0, 0, false};
+// Out of line: four callers (estimate, the damper and the contact tables).
+[[gnu::noinline]] Cell locate(Fixed x, Fixed min, Fixed max, Fixed inv_step, int intervals) {
+  Cell c = {0, 0, false, x};
   if (x < min) {
     x = min;
     c.clamped = true;
@@ -125,6 +127,7 @@ Cell locate(Fixed x, Fixed min, Fixed max, Fixed inv_step, int intervals) {
     x = max;
     c.clamped = true;
   }
+  c.x = x;
   const uint64_t offset = static_cast<uint64_t>(x.raw()) - static_cast<uint64_t>(min.raw());
   const uint64_t u = offset * static_cast<uint64_t>(inv_step.raw());  // Q48, >= 0
   const uint64_t last = static_cast<uint64_t>(intervals - 1);
@@ -137,6 +140,12 @@ Cell locate(Fixed x, Fixed min, Fixed max, Fixed inv_step, int intervals) {
                    ? kWeightOne
                    : static_cast<uint32_t>((rest + (uint64_t{1} << (drop - 1))) >> drop);
   return c;
+}
+
+// Half an inverse step (> 0: from build_tables), truncated: the contact
+// table's nodes are two steps apart.
+Fixed half_of(Fixed inv_step) {
+  return Fixed::from_raw(static_cast<int64_t>(static_cast<uint64_t>(inv_step.raw()) >> 1));
 }
 
 }  // namespace
@@ -152,7 +161,7 @@ Fixed node_rack(const CornerTables& t, int j) {
 void estimate_into(const CornerTables& t, Fixed travel, Fixed rack, Estimate& e) {
   const Cell ct = locate(travel, t.domain.travel_min, t.domain.travel_max, t.inv_travel_step,
                          kTravelIntervals);
-  Cell cr = {0, 0, false};  // not steered: every row alike, any weights give the row
+  Cell cr = {0, 0, false, Fixed()};  // not steered: every row alike, any weights give the row
   if (t.domain.steered)
     cr = locate(rack, t.domain.rack_min, t.domain.rack_max, t.inv_rack_step, kRackIntervals);
   e.travel_clamped = ct.clamped;
@@ -170,7 +179,7 @@ Fixed wheel_travel(const CornerTables& t, Fixed reading, Fixed rack, bool& clamp
   if (t.domain.input != TravelInput::damper) return reading;
   const DamperTable& d = t.damper;
   const Cell cl = locate(reading, d.length_min, d.length_max, d.inv_length_step, kDamperIntervals);
-  Cell cr = {0, 0, false};
+  Cell cr = {0, 0, false, Fixed()};
   if (t.domain.steered)
     cr = locate(rack, t.domain.rack_min, t.domain.rack_max, d.inv_rack_step, kDamperRackIntervals);
   clamped = cl.clamped;
@@ -217,32 +226,34 @@ LinePoint spline_point(const int32_t* c, int cell, uint32_t f) {
   return {Fixed::from_raw(round_shift(value, s)), Fixed::from_raw(round_shift(slope, s))};
 }
 
-ContactPoint contact_point(const CornerTables& t, Fixed travel, Fixed rack) {
+void contact_point(const CornerTables& t, Fixed& travel, Fixed rack, Vec3<Fixed>& xyz) {
   const Domain& d = t.domain;
   // Every other node: twice the step, half the inverse.
-  const Cell ct = locate(travel, d.travel_min, d.travel_max, Fixed::from_raw(t.inv_travel_step.raw() / 2),
+  const Cell ct = locate(travel, d.travel_min, d.travel_max, half_of(t.inv_travel_step),
                          kContactIntervals);
-  Cell cr = {0, 0, false};  // a rear corner: row 0, weight 0 on row 1
+  Cell cr = {0, 0, false, Fixed()};  // a rear corner: row 0, weight 0 on row 1
   if (d.steered)
-    cr = locate(rack, d.rack_min, d.rack_max, Fixed::from_raw(t.inv_rack_step.raw() / 2),
+    cr = locate(rack, d.rack_min, d.rack_max, half_of(t.inv_rack_step),
                 kContactRackIntervals);
-  const int64_t ft = ct.fraction, fr = cr.fraction;  // Q30
-  Fixed v[3];
+  // Bilinear weights of the cell's four nodes, Q30, summing to one.
+  const uint32_t ft = ct.fraction, fr = cr.fraction;
+  const int32_t w11 = static_cast<int32_t>(product_q30(ft, fr));
+  const int32_t w10 = static_cast<int32_t>(ft) - w11;  // next travel node, this rack row
+  const int32_t w01 = static_cast<int32_t>(fr) - w11;
+  const int32_t w00 = static_cast<int32_t>(kWeightOne) - w10 - w01 - w11;
+  const int i = ct.index, j = cr.index;
+  const int jn = d.steered ? j + 1 : j;  // a rear corner: fr = 0, row j alone
+  Fixed* const v[3] = {&xyz.x, &xyz.y, &xyz.z};
   for (int q = 0; q < 3; ++q) {
     const int16_t(&n)[kContactRackNodes][kContactNodes] = t.contact.node[q];
-    const int i = ct.index, j = cr.index;
-    const int jn = d.steered ? j + 1 : j;
-    // Along travel on both rows (Q7 x Q30 = Q37), then across (Q67 would
-    // not fit: each row rounded to Q37 >> 13 = Q24 first).
-    const int64_t r0 = int64_t{n[j][i]} * (int64_t{kWeightOne} - ft) + int64_t{n[j][i + 1]} * ft;
-    const int64_t r1 = int64_t{n[jn][i]} * (int64_t{kWeightOne} - ft) + int64_t{n[jn][i + 1]} * ft;
+    // Q7 x Q30 = Q37, |sum| < 2^15 x 2^30, rounded once to Q24; y with the
+    // (clamped) travel added back, |travel| <= kMaxDomainMm: no overflow.
     constexpr int kDrop = kContactFractionBits + kWeightBits - Fixed::kFractionBits;
-    const int64_t a = round_shift(r0, kDrop), b = round_shift(r1, kDrop);  // Q24, |.| < 2^32
-    v[q] = Fixed::from_raw(a + round_shift((b - a) * fr, kWeightBits));
+    const int64_t sum = int64_t{n[j][i]} * w00 + int64_t{n[j][i + 1]} * w10 + int64_t{n[jn][i]} * w01 +
+                        int64_t{n[jn][i + 1]} * w11 + (q == 1 ? ct.x.raw() * (int64_t{1} << kDrop) : 0);
+    *v[q] = Fixed::from_raw(round_shift(sum, kDrop));
   }
-  Fixed clamped = travel < d.travel_min ? d.travel_min : travel;
-  clamped = clamped > d.travel_max ? d.travel_max : clamped;
-  return {v[0], v[1] + clamped, v[2], clamped};
+  travel = ct.x;
 }
 
 Estimate estimate(const CornerTables& t, Fixed travel, Fixed rack) {

@@ -19,6 +19,7 @@
 #include <stdint.h>
 
 #include "fixed/fixed.hpp"
+#include "kinematics/vec3.hpp"
 
 namespace kingpin::tables {
 
@@ -96,15 +97,12 @@ struct ContactTable {
   int16_t node[3][kContactRackNodes][kContactNodes];  // [x, y - travel, z][rack][travel]
 };
 
+struct CornerTables;
 // The contact point at (travel, rack), both clamped to the domain as
 // estimate() clamps them, in the corner frame (mm): x, y, z with y the
-// height above the design ground (the travel added back); and that travel.
-struct ContactPoint {
-  Fixed x, y, z;
-  Fixed travel;  // clamped to the domain
-};
-struct CornerTables;
-ContactPoint contact_point(const CornerTables& t, Fixed travel, Fixed rack);
+// height above the design ground (the travel added back); `travel` comes
+// back clamped.
+void contact_point(const CornerTables& t, Fixed& travel, Fixed rack, Vec3<Fixed>& xyz);
 
 struct CornerTables {
   Domain domain;

@@ -121,7 +121,7 @@ kingpin::host::VehicleRow exact_pose(const Car& car, const VehicleInputs& in) {
 kingpin::RoadWheel<double> wheel_of(const Car& car, const kingpin::host::VehicleRow& row, int i) {
   const kingpin::host::CornerModel& m = car.corner(static_cast<kingpin::host::CornerId>(i));
   const kingpin::host::CornerValues& v = *row.corner[static_cast<size_t>(i)];
-  return {m.forward, m.lateral, m.ground_offset, v.c.contact_point, v.target.travel, v.c.camber_deg,
+  return {{m.forward, m.lateral, m.ground_offset}, v.c.contact_point, v.target.travel, v.c.camber_deg,
           v.c.toe_deg};
 }
 
@@ -181,8 +181,11 @@ void check_plane(const char* file) {
     kingpin::RoadWheel<Fixed> f[4];
     for (int i = 0; i < 4; ++i) {
       w[i] = wheel_of(car, row, i);
-      f[i] = {to_fixed(w[i].forward), to_fixed(w[i].lateral), to_fixed(w[i].ground_offset),
-              to_fixed(w[i].contact),  to_fixed(w[i].travel),  to_fixed(w[i].camber_deg),
+      const kingpin::RoadPlacement<double>& at = w[i].place;
+      f[i] = {{to_fixed(at.forward), to_fixed(at.lateral), to_fixed(at.ground_offset)},
+              to_fixed(w[i].contact),
+              to_fixed(w[i].travel),
+              to_fixed(w[i].camber_deg),
               to_fixed(w[i].toe_deg)};
     }
     const kingpin::RoadPose<double> p = kingpin::road_pose(w, axle_spacing(car));
