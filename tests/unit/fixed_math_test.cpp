@@ -321,3 +321,32 @@ TEST(FixedMath, AsinWithinTwoLsbAwayFromOne) {
     if (!(e <= 2.0L)) FAIL(("asin_deg(raw " + std::to_string(r) + "): " + num(e) + " LSB").c_str());
   });
 }
+
+// sin_cos_deg against the C library's sinl/cosl of the exact (raw) input,
+// over +-90 deg densely and at the edges; beyond, the value at +-90.
+TEST_GROUP(FixedSinCos){};
+
+TEST(FixedSinCos, WithinTwoLsbOfTheCLibraryOverPlusMinus90) {
+  using kingpin::fixed::Fixed;
+  const long double lsb = 1.0L / static_cast<long double>(Fixed::kOne);
+  const long double rad = 3.14159265358979323846264338327950288L / 180.0L;
+  long double worst = 0.0L;
+  const int64_t limit = int64_t{90} * Fixed::kOne;
+  auto check = [&](int64_t raw) {
+    Fixed s, c;
+    kingpin::fixed::sin_cos_deg(Fixed::from_raw(raw), s, c);
+    const long double a = static_cast<long double>(raw) * lsb * rad;
+    worst = fmaxl(worst, fabsl(static_cast<long double>(s.raw()) * lsb - sinl(a)) / lsb);
+    worst = fmaxl(worst, fabsl(static_cast<long double>(c.raw()) * lsb - cosl(a)) / lsb);
+  };
+  for (int64_t raw = -limit; raw <= limit; raw += 104729) check(raw);  // ~28,800 angles
+  for (int64_t raw : {-limit, limit, int64_t{0}, int64_t{1}, int64_t{-1}, limit - 1, -limit + 1}) check(raw);
+  CHECK_TEXT(worst <= 2.0L, ("worst " + std::to_string(static_cast<double>(worst)) + " LSB").c_str());
+  Fixed s, c, s90, c90;
+  kingpin::fixed::sin_cos_deg(Fixed::from_int(120), s, c);
+  kingpin::fixed::sin_cos_deg(Fixed::from_int(90), s90, c90);
+  CHECK(s == s90 && c == c90);
+  kingpin::fixed::sin_cos_deg(Fixed::from_int(-135), s, c);
+  kingpin::fixed::sin_cos_deg(Fixed::from_int(-90), s90, c90);
+  CHECK(s == s90 && c == c90);
+}
