@@ -121,10 +121,9 @@ struct CornerTables {
   ContactTable contact;
 };
 
-static_assert(sizeof(int32_t) * (kQuantities * kRackCoefficients * kTravelCoefficients +
-                                 kDamperRackCoefficients * kDamperCoefficients) +
-                      sizeof(ContactTable) <=
-                  16 * 1024,
+inline constexpr int kTableWords = kQuantities * kRackCoefficients * kTravelCoefficients +
+                                   kDamperRackCoefficients * kDamperCoefficients;
+static_assert(sizeof(int32_t) * kTableWords + sizeof(ContactTable) <= 16384,  // 16 KiB
               "table storage per steered corner must stay within 16 KiB");
 
 struct Estimate {

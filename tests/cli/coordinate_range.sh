@@ -33,8 +33,8 @@ scaled() {
 for k in 65 70 100 1000; do
   scaled "$k" >"$work/x$k.toml"
   msg=":9: hardpoints.upper_front: lies outside the coordinate range every engine supports: each coordinate within \+-5000 mm"
-  # x1000 scales [tables] travel to +-60 m too: that is refused first, at its line.
-  [ "$k" = 1000 ] && msg="(:36: tables.travel: -60000 mm is beyond the tables' limit of \+-10000 mm|$msg)"
+  # x1000 puts points beyond any file's 100 m: refused as it is read, at the same line.
+  [ "$k" = 1000 ] && msg=":9: hardpoints.upper_front: element 1 is -330000.0000: every coordinate must lie within \+-100000 mm"
   expect 2 "^kingpin: $work/x$k.toml$msg" "x$k: sweep refuses it" -- "$kingpin" sweep "$work/x$k.toml" --steps 2
   expect 2 "^kingpin: $work/x$k.toml$msg" "x$k: sweep --engine fixed refuses it" -- \
     "$kingpin" sweep "$work/x$k.toml" --steps 2 --engine fixed

@@ -14,17 +14,6 @@ trap 'rm -rf "$work"' EXIT
 car="$src/examples/fs_car.toml"
 road="$src/examples/road_car.toml"
 
-check() {
-  local name=$1
-  shift
-  if "$@"; then ok "$name"; else bad "$name" "condition failed: $*"; fi
-}
-# column FILE NAME: the values of column NAME, one per line.
-column() {
-  awk -F, -v name="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i; next } { print $c }' "$1"
-}
-# within A B TOL: |A - B| <= TOL + 1e-4 |B|
-within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { e = a - b; if (e < 0) e = -e; m = b < 0 ? -b : b; exit !(a != "" && e <= t + 1e-4 * m) }'; }
 
 # --- the columns: inputs, every sweep column per wheel (camber to the ground
 # after camber), the axles' -------------------------------------------------
@@ -80,18 +69,17 @@ check "the right corner file says it is mirrored" grep -q "^# A right wheel: X p
 "$kingpin" vehicle "$car" --roll=-0.05:0.05 --steps 2 >"$work/fd_roll.csv"
 "$kingpin" vehicle "$car" --steer=-0.05:0.05 --steps 2 >"$work/fd_steer.csv"
 "$kingpin" vehicle "$car" --roll=-3:3 --steer=-90:90 --summary >"$work/summary.txt"
-summary_field() { awk -v label="$2" -v n="$3" 'index($0, label) == 1 { sub(/^[^)]*\)/, ""); print $n }' "$1"; }
-slope() { column "$1" "$2" | awk 'NR == 1 { lo = $1 } NR == 3 { printf "%.12g\n", ($1 - lo) / 0.1 }'; }
 for pair in "fl camber to ground (deg):fl_camber_ground_deg" "fr toe (deg):fr_toe_deg" \
             "front roll centre lateral (mm):front_rc_lateral_mm" "rear roll centre height (mm):rear_rc_height_mm" \
-            "fl steer (deg):fl_steer_deg"; do
+            "fl steer (deg):fl_steer_deg" "fl scrub, heading (mm):fl_scrub_heading_mm" \
+            "rr trail, heading (mm):rr_trail_heading_mm"; do
   label=${pair%%:*} col=${pair#*:}
   check "--summary $col at design is the design row" \
     within "$(summary_field "$work/summary.txt" "$label" 1)" "$(column "$work/fd_roll.csv" "$col" | sed -n 2p)" 6e-5
   check "--summary $col per deg roll is the slope at design" \
-    within "$(summary_field "$work/summary.txt" "$label" 2)" "$(slope "$work/fd_roll.csv" "$col")" 2e-6
+    within "$(summary_field "$work/summary.txt" "$label" 2)" "$(slope "$work/fd_roll.csv" "$col" 0.1)" 2e-6
   check "--summary $col per deg steering is the slope at design" \
-    within "$(summary_field "$work/summary.txt" "$label" 3)" "$(slope "$work/fd_steer.csv" "$col")" 2e-6
+    within "$(summary_field "$work/summary.txt" "$label" 3)" "$(slope "$work/fd_steer.csv" "$col" 0.1)" 2e-6
 done
 check "--summary prints no CSV without -o" bash -c "! grep -q '^step,' '$work/summary.txt'"
 check "--summary names Ackermann n/a at design" grep -Eq '^front Ackermann \(%\) +n/a' "$work/summary.txt"
@@ -101,8 +89,59 @@ check "--summary names Ackermann n/a at design" grep -Eq '^front Ackermann \(%\)
 check "--plot FILE.png writes a PNG" test "$(head -c 8 "$work/roll.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a
 "$kingpin" vehicle "$car" --heave=-20:20 --steer=-90:90 --pitch=-1:1 --steps 10 --plot "$work/all.svg" >/dev/null
 check "--plot FILE.svg writes an SVG" grep -q '<svg' "$work/all.svg"
+# Combined paths: every panel against the path, the page naming all the
+# inputs that move on it; Ackermann % only where the rack alone turns the
+# wheels (bump, roll or pitch steer would swamp it near straight ahead).
+# texts FILE: the SVG's text elements, one a line.
+texts() { grep -o '<text[^>]*>[^<]*</text>' "$1" | sed -e 's/<[^>]*>//g'; }
+"$kingpin" vehicle "$car" --heave=-20:20 --steer=-90:90 --steps 4 --plot "$work/heave_steer.svg" >/dev/null
+check "combined path: the page names both motions" grep -qxF \
+  "$car: heave -20 to 20 mm and steering-wheel angle -90 to 90 deg together on one path" <(texts "$work/heave_steer.svg")
+check "combined path: every panel against the path" test "$(texts "$work/heave_steer.svg" | grep -c '^heave (mm, body down +), on that path$')" -eq 5
+check "combined path: none against heave alone" bash -c "! grep -qx 'heave (mm, body down +)' <(grep -o '<text[^>]*>[^<]*</text>' '$work/heave_steer.svg' | sed -e 's/<[^>]*>//g')"
+check "combined path: no Ackermann" bash -c "! grep -q Ackermann '$work/heave_steer.svg'"
+"$kingpin" vehicle "$car" --steer=-90:90 --steps 4 --plot "$work/steer.svg" >/dev/null
+check "steer alone: Ackermann drawn" grep -qxF "Ackermann (%)" <(texts "$work/steer.svg")
+"$kingpin" vehicle "$car" --heave=10:10 --steer=-90:90 --steps 4 --plot "$work/steer_at.svg" >/dev/null
+check "steer at a fixed heave: the page says so" grep -qxF "$car: at heave 10 mm" <(texts "$work/steer_at.svg")
+check "steer at a fixed heave: no Ackermann" bash -c "! grep -q Ackermann '$work/steer_at.svg'"
+"$kingpin" vehicle "$car" --heave=-10:10 --steer=-90:90 --steps 2 --grid --plot "$work/grid.svg" >/dev/null
+check "grid: the page names every input" grep -qxF \
+  "$car: every combination of heave -10 to 10 mm and steering-wheel angle -90 to 90 deg (grid)" <(texts "$work/grid.svg")
+check "grid: each motion against its own input" grep -qxF "heave (mm, body down +)" <(texts "$work/grid.svg")
+check "grid of steer and heave: no Ackermann" bash -c "! grep -q Ackermann '$work/grid.svg'"
 expect 2 "plot: nothing moves" "--plot with no motion" -- "$kingpin" vehicle "$car" --roll=1:1 --plot "$work/x.png"
 expect 2 "plot: the file must end in .png or .svg" "--plot .pdf" -- "$kingpin" vehicle "$car" --roll=0:1 --plot "$work/x.pdf"
+
+# --- --summary and --plot keep no rows: in a memory limit that holds a short
+# run (found first, gnuplot and all, since the libraries' share differs from
+# machine to machine), a run of 60000 rows (some 175 MB if each of its
+# 2.9 kB rows were kept) fits too. ulimit -v and AddressSanitizer's shadow
+# memory do not mix: skipped in a sanitizer build.
+fits() {  # fits KB COMMAND...: the command succeeds with KB of address space
+  local kb=$1
+  shift
+  (ulimit -v "$kb" && "$@" >/dev/null 2>&1)
+}
+least_memory() {  # least_memory COMMAND...: the least of 50, 75, 100, ... MB it runs in
+  local mb
+  for mb in $(seq 50 25 1000); do
+    if fits $((mb * 1024)) "$@"; then echo $((mb * 1024)); return; fi
+  done
+  echo 0
+}
+if ldd "$kingpin" 2>/dev/null | grep -q libasan; then
+  ok "--summary/--plot memory: skipped under AddressSanitizer"
+else
+  tiny=(--roll=0:0.000001 --steps)
+  base=$(least_memory "$kingpin" vehicle "$car" "${tiny[@]}" 100 --summary)
+  check "--summary: 60000 rows in the memory of 100" fits $((base + 60 * 1024)) \
+    "$kingpin" vehicle "$car" "${tiny[@]}" 60000 --summary
+  base=$(least_memory "$kingpin" vehicle "$car" "${tiny[@]}" 100 --summary --plot "$work/tiny.png")
+  check "--plot: 60000 rows in the memory of 100" fits $((base + 60 * 1024)) \
+    "$kingpin" vehicle "$car" "${tiny[@]}" 60000 --summary --plot "$work/big.png"
+  check "--plot of 60000 rows writes a PNG" test -s "$work/big.png"
+fi
 
 # --- the vehicle file feeds the module as its corner files do -----------------
 "$kingpin" corner "$car" fr -o "$work/fr.toml"
@@ -143,7 +182,31 @@ expect 2 "give a motion: --heave, --roll" "no motion" -- "$kingpin" vehicle "$ca
 expect 2 "--roll: expected FROM:TO in deg" "--roll without a colon" -- "$kingpin" vehicle "$car" --roll=3
 expect 2 "--rack and --steer: give one of them" "--rack with --steer" -- "$kingpin" vehicle "$car" --rack=0:1 --steer=0:1
 expect 2 "--steps: must be between 1 and" "--steps 0" -- "$kingpin" vehicle "$car" --roll=0:1 --steps 0
-expect 2 "--grid: .* rows" "--grid too large" -- "$kingpin" vehicle "$car" --roll=0:1 --heave=0:1 --pitch=0:1 --grid --steps 200
+# --steps as kingpin sweep takes it: up to 1000000 along a path (the first
+# pose already unreachable, so the run is short), up to 1000 with --grid, and
+# over three or more inputs no more rows than sweep's largest grid.
+expect 3 "heave 400.00 mm.*cannot be reached" "--steps 1000000 is accepted without --grid" -- \
+  "$kingpin" vehicle "$car" --heave=400:401 --steps 1000000
+expect 2 "^kingpin: --steps: must be between 1 and 1000000, got 1000001$" "--steps beyond 1000000" -- \
+  "$kingpin" vehicle "$car" --roll=0:1 --steps 1000001
+expect 2 "^kingpin: --steps: must be between 1 and 1000 with --grid, got 1001$" "--grid --steps beyond 1000" -- \
+  "$kingpin" vehicle "$car" --roll=0:1 --heave=0:1 --grid --steps 1001
+expect 2 "^kingpin: --steps: must be between 1 and 99 with --grid over 3 inputs \(\(N\+1\)\^3 rows, at most 1002001\), got 200$" \
+  "--grid over three inputs" -- "$kingpin" vehicle "$car" --roll=0:1 --heave=0:1 --pitch=0:1 --grid --steps 200
+expect 3 "heave 0.00 mm, roll 0.00 deg, pitch 0.00 deg, rack -1.00e\+300 mm: the front left wheel's travel 0.00 mm, rack -1.00e\+300 mm cannot be reached.*closes from rack -[0-9.]+ to rack [0-9.]+ mm at travel 0.00 mm$" \
+  "a huge rack: the whole message, nothing cut short" -- "$kingpin" vehicle "$car" --rack=-1e300:1e300 --steps 1
+# Roll and pitch within +-45 deg; beyond, no row at all (180 deg used to give
+# the design upside down, with exit 0).
+for range in 180:180 1e20:1e20 0:45.5 -46:0; do
+  expect 2 "^kingpin: --roll: must lie within -45..45 deg \(body roll relative to the ground\), got .*$" \
+    "--roll=$range is refused" -- "$kingpin" vehicle "$car" --roll=$range --steps 1
+done
+expect 2 "^kingpin: --pitch: must lie within -45..45 deg \(body pitch relative to the ground\), got -90:0$" \
+  "--pitch=-90:0 is refused" -- "$kingpin" vehicle "$car" --pitch=-90:0 --steps 1
+expect 3 "roll 45.00 deg.*cannot be reached" "--roll=45:45 is in range, and beyond the car's travel" -- \
+  "$kingpin" vehicle "$car" --roll=45:45 --steps 1
+expect 3 "heave 1.00e\+20 mm, roll 0.00 deg, pitch 0.00 deg, rack 0.00 mm: the front left wheel's travel 1.00e\+20 mm" \
+  "a huge heave: exit 3 with the number in exponent form" -- "$kingpin" vehicle "$car" --heave=1e20:1e20 --steps 1
 sed -e '/^\[front.rack\]/,/^axis/d' -e '/^rack_ratio/d' -e '/^rack   = /d' "$car" >"$work/unsteered.toml"
 expect 2 "--rack: the front axle has no \[front.rack\] table" "--rack without a rack" -- \
   "$kingpin" vehicle "$work/unsteered.toml" --rack=0:5
@@ -152,6 +215,14 @@ expect 2 "--steer: needs \[vehicle\] rack_ratio" "--steer without a ratio" -- "$
 expect 3 "heave 400.00 mm, roll 0.00 deg, pitch 0.00 deg, rack 0.00 mm: the front left wheel's travel 400.00 mm, rack 0.00 mm cannot be reached \(a link cannot close\): along this path the linkage closes from travel -[0-9.]+ to travel [0-9.]+ mm at rack 0.00 mm" \
   "unreachable heave names the pose, the wheel and its range" -- "$kingpin" vehicle "$car" --heave=0:400 --steps 2
 "$kingpin" vehicle "$car" --heave=0:400 --steps 4 -o "$work/unreachable.csv" 2>/dev/null
+# Deep poses in one step: the axle's Newton step is kept within the wheels'
+# reach (30 deg of roll, and the road car's -8 deg roll with 4.375 deg pitch,
+# were refused though reachable).
+expect 0 "" "--roll=30:30 in one step" -- "$kingpin" vehicle "$car" --roll=30:30 --steps 1
+expect 0 "" "road car: roll -8 with pitch 4.375 in one step" -- \
+  "$kingpin" vehicle "$road" --roll=-8:-8 --pitch=4.375:4.375 --steps 1
+expect 3 "^kingpin: heave 0.00 mm, roll 36.00 deg, pitch 0.00 deg, rack 0.00 mm cannot be reached: the rear contact patches do not come onto one ground plane within the wheels' reach \(mean travel 0.00 mm; rear left travel -293.52 to 270.50 mm, rear right travel -293.52 to 270.50 mm\); nearest: [0-9.]+ mm apart at rear left travel -270.50 mm, rear right 270.50 mm$" \
+  "beyond reach: the pose, the axle and its wheels' range" -- "$kingpin" vehicle "$car" --roll=36:36 --steps 1
 check "an unreachable pose leaves no half-written -o file" test ! -e "$work/unreachable.csv"
 expect 2 "expected a wheel: front\|rear \[left\|right\]" "corner: not a wheel" -- "$kingpin" corner "$car" middle
 sed '/^\[rear.hardpoints\]/,$d' "$car" | sed 's/^# wheelbase.*/wheelbase = 1530.0/' >"$work/front_only.toml"
