@@ -6,12 +6,17 @@
 //     answered at once by that corner's Alignment and SteeringAxis, any
 //     other frame by nothing;
 //   - every frame it sends is a kingpin output (0x220-0x223, 0x230-0x233,
-//     0x2F0) with DLC 8 that passes E2E: a good CRC and an alive counter
-//     +1 mod 16 per identifier from its first frame;
+//     0x2F0, 0x2F1, and with the car's geometry 0x240-0x243, 0x250) with
+//     DLC 8 that passes E2E: a good CRC and an alive counter +1 mod 16 per
+//     identifier from its first frame;
 //   - tx + tx_failed counts every send offered to the sink.
 // A failed check aborts (a finding), as does a crash or sanitizer report.
 //
-// Input: one configuration byte, then steps of 13 bytes:
+// Input: one configuration byte (bits 0-1: 0 the example front and rear
+// corner files, 1 the front alone, 2 the example car examples/fs_car.toml
+// with its geometry, so RoadCamber and BodyAttitude too, 3 that car with
+// every corner's sensor a damper potentiometer; bits 2-7 the start time),
+// then steps of 13 bytes:
 //   0      bits 0-1: 0/1 a frame, 2 a tick only, 3 the sink starts or
 //          stops refusing; bit 2: give the frame DLC 8, its ID's next alive
 //          counter and a good CRC (so the fuzzer reaches accepted frames);
@@ -32,6 +37,9 @@
 #include "common/input_error.hpp"
 #include "model/module_setup.hpp"
 #include "module/module.hpp"
+#include "vehicle/car_file.hpp"
+#include "vehicle/car_tables.hpp"
+#include "vehicle/module_vehicle.hpp"
 
 namespace {
 
@@ -55,6 +63,10 @@ int output_slot(uint32_t id) {
   if (id >= can::kSteeringAxisId && id < can::kSteeringAxisId + can::kCorners)
     return 4 + static_cast<int>(id - can::kSteeringAxisId);
   if (id == can::kModuleStatusId) return 8;
+  if (id == can::kModuleConfigId) return 9;
+  if (id >= can::kRoadCamberId && id < can::kRoadCamberId + can::kCorners)
+    return 10 + static_cast<int>(id - can::kRoadCamberId);
+  if (id == can::kBodyAttitudeId) return 14;
   return -1;
 }
 
@@ -63,6 +75,7 @@ class Rig final : public module::FrameSink, public module::Clock {
   bool send(const CanFrame& f) override {
     const int slot = output_slot(f.id);
     require(slot >= 0);
+    require(slot < 10 || with_vehicle_);  // the road frames only with the car's geometry
     require(f.dlc == 8);
     require(can::e2e_crc_ok(f));
     const uint8_t counter = can::e2e_counter(f);
@@ -77,6 +90,7 @@ class Rig final : public module::FrameSink, public module::Clock {
   uint64_t now_us() const override { return now_; }
 
   uint64_t now_ = 0;
+  bool with_vehicle_ = false;
   bool refusing_ = false;
   uint64_t offered_ = 0;
   int sent_count_ = 0;  // since the last reset_sent()
@@ -84,36 +98,47 @@ class Rig final : public module::FrameSink, public module::Clock {
   void reset_sent() { sent_count_ = 0; }
 
  private:
-  bool seen_[9] = {};
-  uint8_t last_counter_[9] = {};
+  bool seen_[15] = {};
+  uint8_t last_counter_[15] = {};
 };
 
-// Both example corners' tables (front and rear, right sides mirrored), and
-// the front alone (the rear's frames are then ignored), built once.
-const kingpin::host::ModuleTables& tables(bool with_rear) {
-  static const auto both = [] {
-    kingpin::host::CornerFiles f;
+// The module's four configurations (the input's first byte), each built
+// once: both example corner files (right sides mirrored), the front alone
+// (the rear's frames are then ignored), the example car with its geometry,
+// and that car with damper sensors.
+const kingpin::host::ModuleTables& tables(unsigned configuration) {
+  namespace host = kingpin::host;
+  static const auto files = [](bool with_rear) {
+    host::CornerFiles f;
     f.front = KINGPIN_SOURCE_DIR "/examples/fs_front.toml";
-    f.rear = KINGPIN_SOURCE_DIR "/examples/fs_rear.toml";
-    return kingpin::host::build_module_tables(f);
-  }();
-  static const auto front = [] {
-    kingpin::host::CornerFiles f;
-    f.front = KINGPIN_SOURCE_DIR "/examples/fs_front.toml";
-    return kingpin::host::build_module_tables(f);
-  }();
-  return with_rear ? both : front;
+    if (with_rear) f.rear = KINGPIN_SOURCE_DIR "/examples/fs_rear.toml";
+    return host::build_module_tables(f);
+  };
+  static const auto car = [](bool damper) {
+    const host::Car c = host::load_car(KINGPIN_SOURCE_DIR "/examples/fs_car.toml");
+    host::CornerGeometries g = host::module_geometries(c);
+    if (damper) {
+      g.front.sensor = kingpin::tables::TravelInput::damper;
+      g.rear->sensor = kingpin::tables::TravelInput::damper;
+    }
+    host::ModuleTables t = host::build_module_tables(g);
+    t.vehicle = std::make_shared<const module::VehicleGeometry>(host::module_vehicle(c).value());
+    return t;
+  };
+  static const host::ModuleTables all[4] = {files(true), files(false), car(false), car(true)};
+  return all[configuration & 3u];
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;
-  const bool with_rear = (data[0] & 1) == 0;
+  const kingpin::host::ModuleTables& config = tables(data[0]);
   Rig rig;
-  rig.now_ = static_cast<uint64_t>(data[0] >> 1) * 1000003u;  // any start time
+  rig.now_ = static_cast<uint64_t>(data[0] >> 2) * 1000003u;  // any start time
+  rig.with_vehicle_ = config.vehicle != nullptr;
   module::Module m(rig, rig);
-  tables(with_rear).apply(m);
+  config.apply(m);
   uint8_t next_counter[0x1000] = {};
   m.tick();
   for (size_t at = 1; at + kStepBytes <= size; at += kStepBytes) {
@@ -148,7 +173,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const bool used = after.used == before.used + 1;
     const int corner = static_cast<int>(f.id) - static_cast<int>(can::kRideHeightId);
     const bool ride_height = corner >= 0 && corner < can::kCorners &&
-                             tables(with_rear).corner[static_cast<size_t>(corner)] != nullptr;
+                             config.corner[static_cast<size_t>(corner)] != nullptr;
     if (used && ride_height) {
       require(rig.sent_count_ == 2);
       require(rig.sent_[0] == can::kAlignmentId + static_cast<uint32_t>(corner));
