@@ -62,4 +62,13 @@ uint16_t tables_id(const tables::CornerTables& t, uint16_t crc) {
   return crc;
 }
 
+uint16_t vehicle_id(const VehicleGeometry& v, uint16_t crc) {
+  crc = crc16_byte(crc, 3);  // after the corners' tables: a car, not a fifth corner
+  for (const VehicleCorner& c : v.corner) {
+    const fixed::Fixed place[3] = {c.forward, c.lateral, c.ground_offset};
+    for (const fixed::Fixed& x : place) crc = crc16_word(crc, static_cast<uint64_t>(x.raw()), 8);
+  }
+  return crc16_word(crc, static_cast<uint64_t>(v.axle_spacing.raw()), 8);
+}
+
 }  // namespace kingpin::module

@@ -8,6 +8,7 @@
 #include "fixed/fixed.hpp"
 #include "kinematics/corner_geometry.hpp"
 #include "kinematics/linkage.hpp"
+#include "module/vehicle_geometry.hpp"
 #include "tables/build_tables.hpp"
 #include "tables/corner_tables.hpp"
 
@@ -38,5 +39,10 @@ ConfigureResult configure(const CornerGeometry<fixed::Fixed>& geometry,
 // domain and coefficients, and a damper sensor's table), for
 // ModuleStatus.GeometryId.
 uint16_t tables_id(const tables::CornerTables& t, uint16_t seed = 0xFFFF);
+
+// The same CRC continued over the car's geometry (Module::set_vehicle): with
+// camber to the road, GeometryId then tells apart two cars of the same
+// corners on other tracks or wheelbases.
+uint16_t vehicle_id(const VehicleGeometry& v, uint16_t crc);
 
 }  // namespace kingpin::module

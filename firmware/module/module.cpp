@@ -54,7 +54,7 @@ bool Module::set_vehicle(const VehicleGeometry* v) {
   vehicle_ = nullptr;
   road_started_ = false;
   if (v == nullptr) return true;
-  if (!(v->axle_spacing > Fixed())) return false;  // the pitch divides by it
+  if (!usable(*v)) return false;  // the plane divides by the spacing and the tracks
   vehicle_ = v;
   return true;
 }

@@ -75,8 +75,8 @@ class Module {
   // corners are (each fresh, without a sensor fault, a steered one's rack
   // fresh): the plane needs them all; Clamped when any corner's estimate
   // was. Until every corner has had an estimate the values are 0, Valid 0.
-  // `vehicle` must outlive the module; false (and none) when its axle
-  // spacing is not positive.
+  // `vehicle` must outlive the module; false (and none) when it is not
+  // usable() (module/vehicle_geometry.hpp).
   bool set_vehicle(const VehicleGeometry* vehicle);
 
   void on_frame(const can::CanFrame& frame);

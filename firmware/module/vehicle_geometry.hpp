@@ -20,4 +20,12 @@ struct VehicleGeometry {
   fixed::Fixed axle_spacing;  // front axle x - rear axle x (each the mean of its wheel centres'), mm (> 0)
 };
 
+// What the ground plane divides by: the axle spacing and every corner's
+// lateral distance positive (Module::set_vehicle refuses a car without).
+inline bool usable(const VehicleGeometry& v) {
+  for (const VehicleCorner& c : v.corner)
+    if (!(c.lateral > fixed::Fixed())) return false;
+  return v.axle_spacing > fixed::Fixed();
+}
+
 }  // namespace kingpin::module

@@ -15,7 +15,7 @@ ModuleTables module_tables_from(const std::string& car, const CornerFiles& files
       throw InputError("--car " + car + " and the corner file " + *f + ": give one or the other");
   const Car c = load_car(car);
   ModuleTables t = build_module_tables(module_geometries(c));
-  if (const auto v = module_vehicle(c)) t.vehicle = std::make_shared<const module::VehicleGeometry>(*v);
+  attach_vehicle(t, c);
   return t;
 }
 

@@ -113,7 +113,7 @@ void add_replay_command(CLI::App& app) {
       "replay",
       "Run the real-time core offline over a candump log of sensor frames (e.g. from kingpin sensors "
       "--out) and write one CSV row per Alignment/SteeringAxis pair it sends; with --car also the "
-      "corner's camber to the road and the body's roll, pitch and warp (road_camber_deg, road_valid, "
+      "corner's camber to the road and the body's roll, pitch and warp (road_camber_deg, road_valid, road_clamped, "
       "roll_deg, pitch_deg, warp_deg: the module's last RoadCamber and BodyAttitude).");
   cmd->add_option("files", o->positional,
                   "[FRONT.toml [REAR.toml]] LOG: geometry files (instead of --front/--rear), then the log")
@@ -131,7 +131,9 @@ void add_replay_command(CLI::App& app) {
   cmd->add_option("--plot", o->plot, "draw camber and toe against time per corner to FILE.png or FILE.svg (gnuplot)");
   cmd->footer(
       "Columns: timestamp,corner,camber_deg,toe_deg,caster_deg,kpi_deg,scrub_mm,trail_mm,valid,"
-      "sensor_fault,clamped,rack_stale, decoded from the module's own frames. The module's clock is the "
+      "sensor_fault,clamped,rack_stale, decoded from the module's own frames; with --car then "
+      "road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg (the road flags are the RoadCamber "
+      "frame's: Valid needs all four corners, Clamped is set when any corner's estimate was). The module's clock is the "
       "log's time; it ticks at least every 10 ms of it. A summary goes to standard error.\n"
       "Exit status: 0 done, 1 output failure, 2 bad options, geometry or log, 3 tables the linkage "
       "cannot reach.");

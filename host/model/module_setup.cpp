@@ -1,5 +1,7 @@
 #include "model/module_setup.hpp"
 
+#include <stdexcept>
+
 #include "common/input_error.hpp"
 #include "model/host_tables.hpp"
 #include "module/configure.hpp"
@@ -49,7 +51,8 @@ ModuleTables build_module_tables(const CornerGeometries& g) {
 void ModuleTables::apply(module::Module& m) const {
   for (int i = 0; i < 4; ++i) m.set_corner(static_cast<can::Corner>(i), corner[static_cast<size_t>(i)].get());
   m.set_geometry_id(geometry_id);
-  m.set_vehicle(vehicle.get());
+  if (!m.set_vehicle(vehicle.get()))  // attach_vehicle() checked it
+    throw std::logic_error("the module refused the car's geometry");
 }
 
 }  // namespace kingpin::host

@@ -29,7 +29,7 @@ const char* const kReplayHeader =
     "timestamp,corner,camber_deg,toe_deg,caster_deg,kpi_deg,scrub_mm,trail_mm,valid,sensor_fault,clamped,"
     "rack_stale";
 
-const char* const kReplayRoadHeader = ",road_camber_deg,road_valid,roll_deg,pitch_deg,warp_deg";
+const char* const kReplayRoadHeader = ",road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg";
 
 std::string replay_csv_row(const ReplayRow& r) {
   using namespace can::signal;
@@ -43,9 +43,10 @@ std::string replay_csv_row(const ReplayRow& r) {
     line += flag(a, *spec) ? ",1" : ",0";
   if (!r.road_columns) return line;
   if (r.road)
-    line += "," + value_text(*r.road, kRoadCamber) + (flag(*r.road, kValid) ? ",1" : ",0");
+    line += "," + value_text(*r.road, kRoadCamber) + (flag(*r.road, kValid) ? ",1" : ",0") +
+            (flag(*r.road, kClamped) ? ",1" : ",0");
   else
-    line += ",,";
+    line += ",,,";
   if (r.attitude)
     for (const can::SignalSpec* spec : {&kRoll, &kPitch, &kWarp}) line += "," + value_text(*r.attitude, *spec);
   else

@@ -45,7 +45,7 @@ struct ReplayRow {
 extern const char* const kReplayHeader;  // timestamp,corner,camber_deg,...,rack_stale
 // With the car's geometry, after those: camber to the road and the body's
 // attitude (empty before the module's first road frames).
-extern const char* const kReplayRoadHeader;  // ,road_camber_deg,road_valid,roll_deg,pitch_deg,warp_deg
+extern const char* const kReplayRoadHeader;  // ,road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg
 std::string replay_csv_row(const ReplayRow& row);
 
 struct ReplayDecoded {  // a row's values as numbers, for plots and tests

@@ -1,6 +1,10 @@
 #include "vehicle/module_vehicle.hpp"
 
+#include <memory>
+
 #include "common/fixed_convert.hpp"
+#include "common/input_error.hpp"
+#include "module/configure.hpp"
 
 namespace kingpin::host {
 
@@ -13,6 +17,16 @@ std::optional<module::VehicleGeometry> module_vehicle(const Car& car) {
   }
   v.axle_spacing = to_fixed(car.axle(Axle::front).x - car.axle(Axle::rear).x);
   return v;
+}
+
+void attach_vehicle(ModuleTables& tables, const Car& car) {
+  const std::optional<module::VehicleGeometry> v = module_vehicle(car);
+  if (!v) return;
+  if (!module::usable(*v))
+    throw InputError(car.path + ": the front axle must be ahead of the rear and every wheel off the centre line "
+                                "for camber to the road");
+  tables.vehicle = std::make_shared<const module::VehicleGeometry>(*v);
+  tables.geometry_id = module::vehicle_id(*v, tables.geometry_id);
 }
 
 }  // namespace kingpin::host

@@ -5,6 +5,7 @@
 
 #include <optional>
 
+#include "model/module_setup.hpp"
 #include "module/vehicle_geometry.hpp"
 #include "vehicle/car.hpp"
 
@@ -13,5 +14,12 @@ namespace kingpin::host {
 // None for a car without a rear axle: its pitch cannot be told from the
 // travels, so the module gets no ground plane.
 std::optional<module::VehicleGeometry> module_vehicle(const Car& car);
+
+// Gives `tables` (the car's four corners) the car's geometry when it has
+// one, and folds it into their GeometryId (module::vehicle_id), so that
+// ModuleStatus tells apart cars whose corners match but whose tracks or
+// wheelbase differ. InputError naming the file if the plane could not use
+// it (module::usable).
+void attach_vehicle(ModuleTables& tables, const Car& car);
 
 }  // namespace kingpin::host

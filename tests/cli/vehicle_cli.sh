@@ -156,9 +156,9 @@ check "tables --car: defaults to the front left" \
 check "replay --car = replay of its corner files, then the road columns" \
   cmp -s <(cut -d, -f1-12 "$work/car.out") "$work/files.out"
 check "replay --car: camber to the road and the attitude after the corner's columns" \
-  test "$(head -n 1 "$work/car.out" | cut -d, -f13-)" = "road_camber_deg,road_valid,roll_deg,pitch_deg,warp_deg"
+  test "$(head -n 1 "$work/car.out" | cut -d, -f13-)" = "road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg"
 check "replay --car: valid road cambers once all four corners report" \
-  grep -q ',1,[-0-9.]*,[-0-9.]*,[-0-9.]*$' "$work/car.out"
+  grep -q ',1,0,[-0-9.]*,[-0-9.]*,[-0-9.]*$' "$work/car.out"
 check "replay --car ran the lap" test "$(wc -l <"$work/car.out")" -gt 100
 expect 2 "give one or the other" "replay --car with a geometry file too" -- \
   "$kingpin" replay --car "$car" "$work/fl.toml" "$work/lap.log"

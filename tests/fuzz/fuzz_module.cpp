@@ -122,7 +122,7 @@ const kingpin::host::ModuleTables& tables(unsigned configuration) {
       g.rear->sensor = kingpin::tables::TravelInput::damper;
     }
     host::ModuleTables t = host::build_module_tables(g);
-    t.vehicle = std::make_shared<const module::VehicleGeometry>(host::module_vehicle(c).value());
+    host::attach_vehicle(t, c);
     return t;
   };
   static const host::ModuleTables all[4] = {files(true), files(false), car(false), car(true)};

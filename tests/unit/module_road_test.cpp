@@ -22,6 +22,7 @@
 #include "common/fixed_convert.hpp"
 #include "fixed/fixed_math.hpp"
 #include "kinematics/road_plane.hpp"
+#include "module/configure.hpp"
 #include "support/fake_bus.hpp"
 #include "support/test_geometries.hpp"
 #include "support/vehicle_cars.hpp"
@@ -54,8 +55,7 @@ struct Road {
 
 ModuleTables tables_of(const Car& car) {
   ModuleTables t = kingpin::host::build_module_tables(kingpin::host::module_geometries(car));
-  if (const auto v = kingpin::host::module_vehicle(car))
-    t.vehicle = std::make_shared<const kingpin::module::VehicleGeometry>(*v);
+  kingpin::host::attach_vehicle(t, car);
   return t;
 }
 
@@ -100,6 +100,13 @@ class Harness {
       r.clamped = r.clamped || clamped;
     }
     return r;
+  }
+  // The GeometryId of the last tick's ModuleStatus.
+  long status_geometry_id() const {
+    for (const kingpin::can::CanFrame& f : sink_.frames)
+      if (f.id == 0x2F0) return static_cast<long>(ref_get(f.data, 32, 16));
+    FAIL("no ModuleStatus in the last tick");
+    return -1;
   }
   fake_bus::ManualClock& clock() { return clock_; }
   kingpin::module::Module& module() { return module_; }
@@ -333,6 +340,38 @@ TEST(ModuleRoad, ClampedWhenACornerIsBeyondItsTables) {
   const Road r = h.cycle(travel, 0.0);
   CHECK(r.valid);
   CHECK(r.clamped);
+}
+
+TEST(ModuleRoad, GeometryIdCoversTheCarsGeometry) {
+  const Car car = fs();
+  const ModuleTables corners = kingpin::host::build_module_tables(kingpin::host::module_geometries(car));
+  const ModuleTables with_car = fs_tables();
+  CHECK(with_car.vehicle != nullptr);
+  CHECK(corners.geometry_id != with_car.geometry_id);
+  LONGS_EQUAL(kingpin::module::vehicle_id(*with_car.vehicle, corners.geometry_id), with_car.geometry_id);
+  // Any one number of the car's geometry moved by its least step changes it.
+  for (int k = 0; k < 13; ++k) {
+    kingpin::module::VehicleGeometry v = *with_car.vehicle;
+    kingpin::fixed::Fixed& x = k == 12 ? v.axle_spacing
+                               : k % 3 == 0 ? v.corner[k / 3].forward
+                               : k % 3 == 1 ? v.corner[k / 3].lateral
+                                            : v.corner[k / 3].ground_offset;
+    x = kingpin::fixed::Fixed::from_raw(x.raw() + 1);
+    CHECK(kingpin::module::vehicle_id(v, corners.geometry_id) != with_car.geometry_id);
+  }
+  // What ModuleStatus carries.
+  Harness h(with_car);
+  h.tick();
+  LONGS_EQUAL(with_car.geometry_id, h.status_geometry_id());
+}
+
+TEST(ModuleRoad, ACarThePlaneCannotUseIsRefused) {
+  kingpin::module::VehicleGeometry v = *fs_tables().vehicle;
+  CHECK(kingpin::module::usable(v));
+  v.corner[3].lateral = kingpin::fixed::Fixed();  // a wheel on the centre line: the track is 0
+  CHECK(!kingpin::module::usable(v));
+  Harness h(fs_tables());
+  CHECK(!h.module().set_vehicle(&v));
 }
 
 TEST(ModuleRoad, NotSentWithoutTheCarsGeometryNorBeforeEveryCornerReported) {

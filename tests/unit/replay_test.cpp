@@ -179,3 +179,29 @@ TEST(Replay, CsvRowIsDecodedExactly) {
   STRCMP_EQUAL("1700000000.010000,RR,-1.234,0.014,0.025,4.028,-0.05,13.41,0,1,0,1",
                kingpin::host::replay_csv_row(r).c_str());
 }
+
+TEST(Replay, CarRowsCarryTheRoadFramesFlagsAsSent) {
+  ReplayRow r = {};
+  r.time_us = 2000000;
+  r.corner = 0;
+  r.alignment = {0x220, 8, {0, 0, 0, 0, 0, 0, 0, 0}};
+  r.steering = {0x230, 8, {0, 0, 0, 0, 0, 0, 0, 0}};
+  r.road_columns = true;
+  STRCMP_EQUAL(",road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg",
+               kingpin::host::kReplayRoadHeader);
+  // Before the module's first RoadCamber and BodyAttitude: empty cells.
+  STRCMP_EQUAL("0000000002.000000,FL,0.000,0.000,0.000,0.000,0.00,0.00,0,0,0,0,,,,,,",
+               kingpin::host::replay_csv_row(r).c_str());
+  kingpin::can::CanFrame road = {0x240, 8, {0, 0, 0, 0, 0, 0, 0, 0}};
+  fake_bus::ref_put(road.data, 0, 16, static_cast<uint32_t>(-2345) & 0xFFFFu);  // -2.345 deg
+  fake_bus::ref_put(road.data, 52, 1, 1);                                      // Valid
+  fake_bus::ref_put(road.data, 54, 1, 1);                                      // Clamped
+  kingpin::can::CanFrame attitude = {0x250, 8, {0, 0, 0, 0, 0, 0, 0, 0}};
+  fake_bus::ref_put(attitude.data, 0, 16, 1500);                                   // roll 1.5 deg
+  fake_bus::ref_put(attitude.data, 16, 16, static_cast<uint32_t>(-250) & 0xFFFFu);  // pitch -0.25 deg
+  fake_bus::ref_put(attitude.data, 32, 16, 7);                                     // warp 0.007 deg
+  r.road = road;
+  r.attitude = attitude;
+  STRCMP_EQUAL("0000000002.000000,FL,0.000,0.000,0.000,0.000,0.00,0.00,0,0,0,0,-2.345,1,1,1.500,-0.250,0.007",
+               kingpin::host::replay_csv_row(r).c_str());
+}
