@@ -3,7 +3,6 @@
 #include "common/input_error.hpp"
 #include "vehicle/car_file.hpp"
 #include "vehicle/car_select.hpp"
-#include "vehicle/car_tables.hpp"
 #include "vehicle/module_vehicle.hpp"
 
 namespace kingpin::host {
@@ -13,10 +12,7 @@ ModuleTables module_tables_from(const std::string& car, const CornerFiles& files
   for (const std::string* f : {&files.front, &files.rear, &files.front_right, &files.rear_right})
     if (!f->empty())
       throw InputError("--car " + car + " and the corner file " + *f + ": give one or the other");
-  const Car c = load_car(car);
-  ModuleTables t = build_module_tables(module_geometries(c));
-  attach_vehicle(t, c);
-  return t;
+  return car_module_tables(load_car(car));
 }
 
 std::string CarWheel::source() const { return car.path + " " + corner_name(id); }

@@ -4,6 +4,7 @@
 
 #include "common/fixed_convert.hpp"
 #include "common/input_error.hpp"
+#include "vehicle/car_tables.hpp"
 #include "module/configure.hpp"
 
 namespace kingpin::host {
@@ -27,6 +28,12 @@ void attach_vehicle(ModuleTables& tables, const Car& car) {
                                 "for camber to the road");
   tables.vehicle = std::make_shared<const module::VehicleGeometry>(*v);
   tables.geometry_id = module::vehicle_id(*v, tables.geometry_id);
+}
+
+ModuleTables car_module_tables(const Car& car) {
+  ModuleTables t = build_module_tables(module_geometries(car));
+  attach_vehicle(t, car);
+  return t;
 }
 
 }  // namespace kingpin::host

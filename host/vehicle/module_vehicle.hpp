@@ -22,4 +22,8 @@ std::optional<module::VehicleGeometry> module_vehicle(const Car& car);
 // it (module::usable).
 void attach_vehicle(ModuleTables& tables, const Car& car);
 
+// The module's tables for the car's four wheels, with its geometry attached
+// as above: what `--car` gives bridge and replay.
+ModuleTables car_module_tables(const Car& car);
+
 }  // namespace kingpin::host

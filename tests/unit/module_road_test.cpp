@@ -53,12 +53,6 @@ struct Road {
   int frames;  // RoadCamber and BodyAttitude frames in the last tick
 };
 
-ModuleTables tables_of(const Car& car) {
-  ModuleTables t = kingpin::host::build_module_tables(kingpin::host::module_geometries(car));
-  kingpin::host::attach_vehicle(t, car);
-  return t;
-}
-
 // The module on a recording bus, fed travels and a rack as sensor frames.
 class Harness {
  public:
@@ -146,7 +140,7 @@ const VehicleInputs kPoses[] = {
 // Every pose's module output against the exact solver's.
 void check_car(const char* file) {
   const Car car = kingpin::host::load_car(std::string(KINGPIN_SOURCE_DIR "/examples/") + file);
-  const ModuleTables t = tables_of(car);
+  const ModuleTables t = kingpin::host::car_module_tables(car);
   CHECK(t.vehicle != nullptr);
   Harness h(t);
   double worst = 0.0;
@@ -213,7 +207,7 @@ void check_plane(const char* file) {
 // Built per test: a static would count as a leak in the first test to use it.
 Car fs() { return kingpin::host::load_car(KINGPIN_SOURCE_DIR "/examples/fs_car.toml"); }
 
-ModuleTables fs_tables() { return tables_of(fs()); }
+ModuleTables fs_tables() { return kingpin::host::car_module_tables(fs()); }
 
 }  // namespace
 
@@ -276,7 +270,7 @@ TEST(ModuleRoad, ParallelogramCarInRollFollowsTheArmsArc) {
   rear.x = -1550.0;
   rear.half_track = 570.0;
   const Car car = vehicle_cars::parse(vehicle_text::vehicle_toml(front, &rear, vehicle_cars::kVehicleData));
-  const ModuleTables t = tables_of(car);
+  const ModuleTables t = kingpin::host::car_module_tables(car);
   Harness h(t);
   constexpr double kDeg = 57.29577951308232;
   for (double d : {-30.0, -8.0, 16.0, 35.0}) {
