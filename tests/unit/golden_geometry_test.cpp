@@ -21,15 +21,9 @@ void check_same(const kingpin::Vec3<kingpin::fixed::Fixed>& a,
   LONGLONGS_EQUAL(a.z.raw(), b.z.raw());
 }
 
-kingpin::host::GeometryFile default_file() {
-  return kingpin::host::load_geometry(std::string(KINGPIN_SOURCE_DIR "/") + default_corner::kPath);
-}
-
-}  // namespace
-
-TEST(GoldenGeometry, IsTheDefaultExampleInFixedPoint) {
-  const auto file = kingpin::host::to_fixed(default_file().corner);
-  const auto built_in = default_corner::geometry();
+// Every field of a corner the target programs build in, bit for bit.
+template <typename Corner>
+void check_same_corner(const Corner& file, const Corner& built_in) {
   for (int i = 0; i < kingpin::kHardpointCount; ++i) check_same(file.points[i], built_in.points[i]);
   check_same(file.spin_axis, built_in.spin_axis);
   check_same(file.rack_axis, built_in.rack_axis);
@@ -43,9 +37,7 @@ TEST(GoldenGeometry, IsTheDefaultExampleInFixedPoint) {
   CHECK(file.damper.arm == built_in.damper.arm);
 }
 
-TEST(GoldenGeometry, HasTheDefaultExamplesTableDomain) {
-  const kingpin::tables::Domain file = kingpin::host::table_domain(default_file());
-  const kingpin::tables::Domain built_in = default_corner::domain();
+void check_same_domain(const kingpin::tables::Domain& file, const kingpin::tables::Domain& built_in) {
   LONGLONGS_EQUAL(file.travel_min.raw(), built_in.travel_min.raw());
   LONGLONGS_EQUAL(file.travel_max.raw(), built_in.travel_max.raw());
   LONGLONGS_EQUAL(file.rack_min.raw(), built_in.rack_min.raw());
@@ -53,25 +45,24 @@ TEST(GoldenGeometry, HasTheDefaultExamplesTableDomain) {
   CHECK(file.steered == built_in.steered);
 }
 
+kingpin::host::GeometryFile default_file() {
+  return kingpin::host::load_geometry(std::string(KINGPIN_SOURCE_DIR "/") + default_corner::kPath);
+}
+
+}  // namespace
+
+TEST(GoldenGeometry, IsTheDefaultExampleInFixedPoint) {
+  check_same_corner(kingpin::host::to_fixed(default_file().corner), default_corner::geometry());
+}
+
+TEST(GoldenGeometry, HasTheDefaultExamplesTableDomain) {
+  check_same_domain(kingpin::host::table_domain(default_file()), default_corner::domain());
+}
+
 // The benchmark's second corner is its file too.
 TEST(GoldenGeometry, TheBenchmarksHardCornerIsItsFile) {
   const kingpin::host::GeometryFile f =
       kingpin::host::load_geometry(std::string(KINGPIN_SOURCE_DIR "/") + lock25_corner::kPath);
-  const auto file = kingpin::host::to_fixed(f.corner);
-  const auto built_in = lock25_corner::geometry();
-  for (int i = 0; i < kingpin::kHardpointCount; ++i) check_same(file.points[i], built_in.points[i]);
-  check_same(file.spin_axis, built_in.spin_axis);
-  check_same(file.rack_axis, built_in.rack_axis);
-  check_same(file.damper.chassis, built_in.damper.chassis);
-  check_same(file.damper.arm_point, built_in.damper.arm_point);
-  LONGLONGS_EQUAL(file.wheel_radius.raw(), built_in.wheel_radius.raw());
-  LONGLONGS_EQUAL(file.static_toe_deg.raw(), built_in.static_toe_deg.raw());
-  LONGLONGS_EQUAL(file.track.raw(), built_in.track.raw());
-  CHECK(file.damper.arm == built_in.damper.arm);
-  const kingpin::tables::Domain d = kingpin::host::table_domain(f), b = lock25_corner::domain();
-  LONGLONGS_EQUAL(d.travel_min.raw(), b.travel_min.raw());
-  LONGLONGS_EQUAL(d.travel_max.raw(), b.travel_max.raw());
-  LONGLONGS_EQUAL(d.rack_min.raw(), b.rack_min.raw());
-  LONGLONGS_EQUAL(d.rack_max.raw(), b.rack_max.raw());
-  CHECK(d.steered == b.steered);
+  check_same_corner(kingpin::host::to_fixed(f.corner), lock25_corner::geometry());
+  check_same_domain(kingpin::host::table_domain(f), lock25_corner::domain());
 }
