@@ -43,9 +43,9 @@ add_library(kingpin_host STATIC
   common/exact_decimal.cpp
   common/format_fixed.cpp
   common/fixed_convert.cpp
-  common/gnuplot.cpp
   common/input_file.cpp
   common/output_file.cpp
+  common/scratch_dir.cpp
   model/geometry_file.cpp
   model/geometry_writer.cpp
   model/host_tables.cpp
@@ -86,6 +86,7 @@ add_library(kingpin_host STATIC
   vehicle/vehicle_summary.cpp
   vehicle/wheel_on_ground.cpp
   vehicle/vehicle_sweep.cpp
+  view/gnuplot_figure.cpp
 )
 target_include_directories(kingpin_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # `kingpin decode` reads the DBC next to the sources unless given --dbc.

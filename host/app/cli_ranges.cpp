@@ -1,6 +1,7 @@
 #include "app/cli_ranges.hpp"
 
 #include <cerrno>
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 
@@ -9,24 +10,54 @@
 namespace kingpin::host {
 namespace {
 
-bool parse_number(const std::string& s, double& out) {
-  if (s.empty()) return false;
+// A number as strtod reads it, whole; why not otherwise.
+enum class Number { ok, unreadable, too_large, too_small };
+
+Number parse_number(const std::string& s, double& out) {
+  if (s.empty()) return Number::unreadable;
   char* end = nullptr;
   errno = 0;
   out = std::strtod(s.c_str(), &end);
-  return errno == 0 && end == s.c_str() + s.size() && std::isfinite(out);
+  if (end != s.c_str() + s.size() || std::isnan(out)) return Number::unreadable;
+  if (std::isinf(out) || (errno == ERANGE && std::fabs(out) > 1.0)) return Number::too_large;
+  // Underflow: a nonzero value below the smallest normal double (glibc
+  // says ERANGE for it), which no computation downstream keeps exactly.
+  if (errno == ERANGE || (out != 0.0 && std::fabs(out) < DBL_MIN)) return Number::too_small;
+  return Number::ok;
+}
+
+[[noreturn]] void refuse(const std::string& option, const char* unit, const std::string& text,
+                         const std::string& why) {
+  throw InputError(option + ": expected FROM:TO in " + unit + ", e.g. " + option + "=-60:60; got '" +
+                   text + "': " + why);
+}
+
+void check_number(Number n, const std::string& value, const std::string& option, const char* unit,
+                  const std::string& text) {
+  switch (n) {
+    case Number::ok: return;
+    case Number::unreadable: refuse(option, unit, text, "'" + value + "' is not a number");
+    case Number::too_large:
+      refuse(option, unit, text, "'" + value + "' is too large to compute with (beyond 1.8e308)");
+    case Number::too_small:
+      refuse(option, unit, text,
+             "'" + value + "' is too close to zero to compute with (below 2.2e-308 in magnitude); write 0");
+  }
 }
 
 }  // namespace
 
 Range parse_range(const std::string& text, const std::string& option, const char* unit) {
   const size_t colon = text.find(':');
+  if (colon == std::string::npos) refuse(option, unit, text, "no ':' between FROM and TO");
   Range r;
   r.present = true;
-  if (colon == std::string::npos || !parse_number(text.substr(0, colon), r.from) ||
-      !parse_number(text.substr(colon + 1), r.to))
-    throw InputError(option + ": expected FROM:TO in " + unit + " (finite numbers), e.g. " + option +
-                     "=-60:60; got '" + text + "'");
+  const std::string from = text.substr(0, colon), to = text.substr(colon + 1);
+  check_number(parse_number(from, r.from), from, option, unit, text);
+  check_number(parse_number(to, r.to), to, option, unit, text);
+  // Every row's value is FROM + (TO - FROM) * i / N: finite while TO - FROM is.
+  if (!std::isfinite(r.to - r.from))
+    refuse(option, unit, text, "TO - FROM is too large to compute with (beyond 1.8e308)");
   return r;
 }
 
@@ -37,6 +68,20 @@ CLI::Validator not_negative() {
                                                    : std::string();
       },
       "N >= 0");
+}
+
+CLI::Validator output_path() {
+  return CLI::Validator(
+      [](std::string& text) {
+        return text.empty() ? std::string("the file name is empty (write - for standard output)")
+                            : std::string();
+      },
+      "FILE or - (standard output)");
+}
+
+void check_summary_output(const std::string& output, bool summary) {
+  if (summary && output == "-")
+    throw InputError("-o -: with --summary, standard output carries the summary; give -o a file for the CSV");
 }
 
 // The largest N with (N+1)^inputs <= kMaxGridRows.

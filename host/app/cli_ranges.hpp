@@ -14,6 +14,13 @@ Range parse_range(const std::string& text, const std::string& option, const char
 // For unsigned options: CLI11 would take "-1" as 2^64 - 1.
 CLI::Validator not_negative();
 
+// For an output file option (-o FILE): an empty name is refused; "-" is
+// standard output, as when the option is not given.
+CLI::Validator output_path();
+inline bool is_standard_output(const std::string& output) { return output.empty() || output == "-"; }
+// InputError unless -o OUTPUT can share standard output with --summary.
+void check_summary_output(const std::string& output, bool summary);
+
 // --steps N, as every sweeping command takes it: 1..kMaxPathSteps rows
 // along a path; with --grid over `inputs` ranges (N+1)^inputs rows, N at
 // most kMaxGridSteps and the rows no more than kMaxGridRows (the grid of

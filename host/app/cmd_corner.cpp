@@ -1,4 +1,5 @@
 #include "app/cmd_corner.hpp"
+#include "app/cli_ranges.hpp"
 
 #include <memory>
 #include <string>
@@ -30,7 +31,7 @@ void run(const CornerOptions& o) {
     comment += "A right wheel: X points to the right, so this is its mirror image, a left-hand corner;\n"
                "its rack travel is minus the car's.\n";
   comment += "[vehicle] track is the axle's, contact patch to contact patch.";
-  if (o.output.empty()) {
+  if (is_standard_output(o.output)) {
     write_geometry(standard_output(), m.file, comment);
     return;
   }
@@ -52,7 +53,8 @@ void add_corner_command(CLI::App& app) {
   cmd->add_option("corner", o->which, "front|rear [left|right] (default left), or fl, fr, rl, rr")
       ->required()
       ->expected(1, 2);
-  cmd->add_option("-o,--output", o->output, "write the corner file to FILE instead of standard output");
+  cmd->add_option("-o,--output", o->output, "write the corner file to FILE instead of standard output (-)")
+      ->transform(output_path());
   cmd->footer("Exit status: 0 done, 1 output failure, 2 bad vehicle file or options.");
   cmd->callback([o] { run(*o); });
 }

@@ -1,4 +1,5 @@
 #include "app/cmd_decode.hpp"
+#include "app/cli_ranges.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -49,7 +50,7 @@ void run(const DecodeOptions& o) {
   std::ifstream in;
   open_input(in, o.log, "the log");
   std::optional<OutputFile> file;
-  if (!o.output.empty()) file.emplace(o.output, "-o", std::vector<std::string>{o.log, o.dbc});
+  if (!is_standard_output(o.output)) file.emplace(o.output, "-o", std::vector<std::string>{o.log, o.dbc});
   std::ostream& out = file ? file->stream() : standard_output();
   CandumpReader reader(in, o.log);
   std::string rows = decoder.header() + '\n';
@@ -83,7 +84,8 @@ void add_decode_command(CLI::App& app) {
                   "'vcan0  120   [8]  D2 04 ...' output, or a Vector ASC file")
       ->required();
   cmd->add_option("--dbc", o->dbc, "the CAN database")->capture_default_str();
-  cmd->add_option("-o,--output", o->output, "write the CSV to FILE instead of standard output");
+  cmd->add_option("-o,--output", o->output, "write the CSV to FILE instead of standard output (-)")
+      ->transform(output_path());
   cmd->add_option("--messages", o->selection.messages,
                   "only the rows of these messages: names or IDs, comma-separated (0x120 or 288: the "
                   "standard ID; 0x120x, 288x or 00000120: the extended one)")

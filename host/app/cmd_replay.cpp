@@ -1,4 +1,5 @@
 #include "app/cmd_replay.hpp"
+#include "app/cli_ranges.hpp"
 
 #include <fstream>
 #include <iostream>
@@ -11,7 +12,6 @@
 
 #include "can/messages.hpp"
 #include "canlog/candump_log.hpp"
-#include "common/gnuplot.hpp"
 #include "common/input_error.hpp"
 #include "app/car_option.hpp"
 #include "common/input_file.hpp"
@@ -19,6 +19,7 @@
 #include "model/module_setup.hpp"
 #include "replay/replay.hpp"
 #include "replay/replay_plot.hpp"
+#include "view/gnuplot_figure.hpp"
 
 namespace kingpin::host {
 namespace {
@@ -56,7 +57,7 @@ void run(ReplayOptions o) {
     if (!o.files.rear.empty()) throw InputError("the rear geometry is given twice (--rear and " + o.positional[1] + ")");
     o.files.rear = o.positional[1];
   }
-  if (!o.plot.empty()) check_plot_file(o.plot);
+  if (!o.plot.empty()) view::check_plot_file(o.plot);
   const ModuleTables tables = module_tables_from(o.car, o.files);
 
   std::ifstream in;
@@ -64,7 +65,7 @@ void run(ReplayOptions o) {
   const std::vector<std::string> inputs = {log, o.car, o.files.front, o.files.rear,
                                            o.files.front_right, o.files.rear_right};
   std::optional<OutputFile> file;
-  if (!o.output.empty()) file.emplace(o.output, "-o", inputs);
+  if (!is_standard_output(o.output)) file.emplace(o.output, "-o", inputs);
   std::optional<OutputFile> plot;
   if (!o.plot.empty()) plot.emplace(o.plot, "--plot", inputs);
   std::ostream& out = file ? file->stream() : standard_output();
@@ -100,7 +101,10 @@ void run(ReplayOptions o) {
   for (int i = 0; i < can::kCorners; ++i) s << " " << can::kCornerNames[i] << " " << replay.rows(i);
   if (replay.has_status()) s << "; state at the end: " << state_name(replay.last_state());
   std::cerr << s.str() << '\n';
-  if (plot) write_replay_plot(*plot, log, start_us, kept);
+  if (plot) {
+    ScratchDir data;
+    view::draw_with_gnuplot(replay_figure(data, log, start_us, kept), *plot);
+  }
   if (file) file->commit();
   if (plot) plot->commit();
 }
@@ -127,7 +131,8 @@ void add_replay_command(CLI::App& app) {
                   "front-right geometry in the left-hand convention (default: mirror the front)");
   cmd->add_option("--rr", o->files.rear_right,
                   "rear-right geometry in the left-hand convention (default: mirror the rear)");
-  cmd->add_option("-o,--output", o->output, "write the CSV to FILE instead of standard output");
+  cmd->add_option("-o,--output", o->output, "write the CSV to FILE instead of standard output (-)")
+      ->transform(output_path());
   cmd->add_option("--plot", o->plot, "draw camber and toe against time per corner to FILE.png or FILE.svg (gnuplot)");
   cmd->footer(
       "Columns: timestamp,corner,camber_deg,toe_deg,caster_deg,kpi_deg,scrub_mm,trail_mm,valid,"

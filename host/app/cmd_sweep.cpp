@@ -8,7 +8,6 @@
 
 #include "app/cli_ranges.hpp"
 #include "model/geometry_file.hpp"
-#include "common/gnuplot.hpp"
 #include "common/input_error.hpp"
 #include "common/output_file.hpp"
 #include "sweep/sweep.hpp"
@@ -16,6 +15,7 @@
 #include "sweep/sweep_csv.hpp"
 #include "sweep/sweep_plot.hpp"
 #include "sweep/sweep_summary.hpp"
+#include "view/gnuplot_figure.hpp"
 
 namespace kingpin::host {
 namespace {
@@ -51,10 +51,11 @@ SweepRequest request_from(const SweepOptions& o, const GeometryFile& g) {
 
 void run(const SweepOptions& o) {
   const Engine engine = parse_engine(o.engine);
-  if (!o.plot.empty()) check_plot_file(o.plot);  // before any output is written
+  check_summary_output(o.output, o.summary);
+  if (!o.plot.empty()) view::check_plot_file(o.plot);  // before any output is written
   std::optional<OutputFile> csv;
   const std::vector<std::string> inputs = {o.geometry};
-  if (!o.output.empty()) csv.emplace(o.output, "-o", inputs);
+  if (!is_standard_output(o.output)) csv.emplace(o.output, "-o", inputs);
   std::optional<OutputFile> plot;
   if (!o.plot.empty()) plot.emplace(o.plot, "--plot", inputs);
   const GeometryFile file = load_geometry(o.geometry);
@@ -66,7 +67,7 @@ void run(const SweepOptions& o) {
   std::optional<SweepSummary> summary;
   if (o.summary) summary.emplace(file.corner.points, q);
   std::optional<SweepPlot> drawing;
-  if (plot) drawing.emplace(*plot, o.geometry, q);
+  if (plot) drawing.emplace(o.geometry, q);
   const EngineSweep sweep = run_sweep(engine, file, q, [&](const SweepRecord& r) {
     if (rows_out) rows_out->row(r);
     if (summary) summary->add(r);
@@ -77,7 +78,7 @@ void run(const SweepOptions& o) {
               << " rows lie outside the tables' domain; their values are the domain edge's "
                  "(as the module reports them, with Clamped = 1)\n";
   if (summary) summary->write(standard_output(), design_point(engine, file, q));
-  if (drawing) drawing->draw();
+  if (drawing) view::draw_with_gnuplot(drawing->figure(), *plot);
   if (csv) csv->commit();
   if (plot) plot->commit();
 }
@@ -107,7 +108,8 @@ void add_sweep_command(CLI::App& app) {
                   "point; table: the core's real-time tables (camber, toe, caster, KPI, scrub, "
                   "trail only; the other columns stay empty)")
       ->capture_default_str();
-  cmd->add_option("-o,--output", o->output, "write the CSV to FILE instead of standard output");
+  cmd->add_option("-o,--output", o->output, "write the CSV to FILE instead of standard output (-)")
+      ->transform(output_path());
   cmd->add_option("--plot", o->plot,
                   "draw camber/toe/caster vs travel and steer, tie-rod outer X/Z vs rack to "
                   "FILE.png or FILE.svg (needs gnuplot)");

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "app/cli_ranges.hpp"
-#include "common/gnuplot.hpp"
 #include "common/input_error.hpp"
 #include "common/output_file.hpp"
 #include "vehicle/car_file.hpp"
@@ -15,6 +14,7 @@
 #include "vehicle/vehicle_record.hpp"
 #include "vehicle/vehicle_summary.hpp"
 #include "vehicle/vehicle_sweep.hpp"
+#include "view/gnuplot_figure.hpp"
 
 namespace kingpin::host {
 namespace {
@@ -48,7 +48,8 @@ VehicleRequest request_from(const VehicleOptions& o) {
 }
 
 void run(const VehicleOptions& o) {
-  if (!o.plot.empty()) check_plot_file(o.plot);  // before any output is written
+  if (!o.plot.empty()) view::check_plot_file(o.plot);  // before any output is written
+  check_summary_output(o.output, o.summary);
   const VehicleRequest q = request_from(o);
   const Car car = load_car(o.car);
   check_vehicle_request(q, car);  // before any output
@@ -56,7 +57,7 @@ void run(const VehicleOptions& o) {
   // on success, so a failed run (an unreachable pose) leaves none.
   const std::vector<std::string> inputs = {o.car};
   std::optional<OutputFile> file;
-  if (!o.output.empty()) file.emplace(o.output, "-o", inputs);
+  if (!is_standard_output(o.output)) file.emplace(o.output, "-o", inputs);
   std::optional<OutputFile> plot_file;
   if (!o.plot.empty()) plot_file.emplace(o.plot, "--plot", inputs);
   std::ostream* csv = file ? &file->stream() : (o.summary ? nullptr : &standard_output());
@@ -64,7 +65,7 @@ void run(const VehicleOptions& o) {
   std::optional<VehicleSummary> summary;
   if (o.summary) summary.emplace();
   std::optional<VehiclePlot> plot;
-  if (plot_file) plot.emplace(*plot_file, o.car, car, q);
+  if (plot_file) plot.emplace(o.car, car, q);
   if (csv != nullptr) write_vehicle_csv_header(*csv);
   run_vehicle(car, q, [&](const VehicleRow& row) {
     const VehicleRecord r = record_of(row);
@@ -73,7 +74,7 @@ void run(const VehicleOptions& o) {
     if (plot) plot->add(r);
   });
   if (summary) summary->write(standard_output(), car, vehicle_design_point(car, q));
-  if (plot) plot->draw();
+  if (plot) view::draw_with_gnuplot(plot->figure(), *plot_file);
   if (file) file->commit();
   if (plot_file) plot_file->commit();
 }
@@ -105,7 +106,8 @@ void add_vehicle_command(CLI::App& app) {
   cmd->add_flag("--grid", o->grid,
                 "every combination of the ranges given, (N+1)^k rows (heave outermost, rack "
                 "innermost); without it they move together along one path");
-  cmd->add_option("-o,--output", o->output, "write the CSV to FILE instead of standard output");
+  cmd->add_option("-o,--output", o->output, "write the CSV to FILE instead of standard output (-)")
+      ->transform(output_path());
   cmd->add_option("--plot", o->plot,
                   "draw each motion's curves (roll: camber to ground and roll centre; steer: wheel "
                   "angles and Ackermann; heave: camber, toe, track, roll centre; pitch: travel and "

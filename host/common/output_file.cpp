@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -77,6 +78,21 @@ class FdBuffer : public std::streambuf {
 
 namespace {
 
+// The OutputFiles alive in this process, to refuse two with one target.
+std::vector<const OutputFile*>& open_outputs() {
+  static std::vector<const OutputFile*> files;
+  return files;
+}
+
+// "/resolved/dir/name" for `target` (a file that may not exist yet).
+std::string identity_of(const std::string& target) {
+  const size_t slash = target.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : target.substr(0, slash);
+  char resolved[PATH_MAX];
+  const std::string base = slash == std::string::npos ? target : target.substr(slash + 1);
+  return (::realpath(dir.c_str(), resolved) != nullptr ? std::string(resolved) : dir) + "/" + base;
+}
+
 mode_t creation_mode() {
   const mode_t mask = ::umask(0);
   ::umask(mask);
@@ -87,8 +103,8 @@ mode_t creation_mode() {
 
 OutputFile::OutputFile(const std::string& path, const std::string& what,
                        const std::vector<std::string>& inputs)
-    : path_(path), target_(path) {
-  if (path.empty()) throw InputError(what + ": the file name is empty");
+    : path_(path), what_(what), target_(path) {
+  if (path.empty()) throw InputError(what + ": the file name is empty (write - for standard output)");
   struct stat out {};
   const bool exists = ::stat(path.c_str(), &out) == 0;
   mode_t mode = creation_mode();
@@ -114,6 +130,15 @@ OutputFile::OutputFile(const std::string& path, const std::string& what,
     if (::lstat(path.c_str(), &link) == 0 && S_ISLNK(link.st_mode) &&
         ::realpath(path.c_str(), resolved) != nullptr)
       target_ = resolved;
+    identity_ = identity_of(target_);
+    for (const OutputFile* other : open_outputs()) {
+      struct stat theirs {};
+      const bool same_file = exists && ::stat(other->target_.c_str(), &theirs) == 0 &&
+                             theirs.st_dev == out.st_dev && theirs.st_ino == out.st_ino;
+      if (same_file || other->identity_ == identity_)
+        throw InputError(what + " " + path + ": is also the file of " + other->what_ + " " +
+                         other->path_ + "; give each output its own file");
+    }
     const size_t slash = target_.find_last_of('/');
     const std::string dir = slash == std::string::npos ? "" : target_.substr(0, slash + 1);
     const std::string base = slash == std::string::npos ? target_ : target_.substr(slash + 1);
@@ -130,9 +155,12 @@ OutputFile::OutputFile(const std::string& path, const std::string& what,
   }
   buffer_ = std::make_unique<FdBuffer>(fd, /*owned=*/true);
   stream_ = std::make_unique<std::ostream>(buffer_.get());
+  if (!in_place_) open_outputs().push_back(this);
 }
 
 OutputFile::~OutputFile() {
+  std::vector<const OutputFile*>& open = open_outputs();
+  open.erase(std::remove(open.begin(), open.end(), this), open.end());
   if (committed_) return;
   stream_.reset();
   buffer_.reset();  // closes

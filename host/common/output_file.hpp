@@ -9,7 +9,9 @@
 //     /dev/full, a FIFO) is written in place, and a symbolic link's target
 //     is replaced, not the link;
 //   - a target that is one of the inputs (same device and inode) is refused
-//     before anything is written (InputError: exit 2);
+//     before anything is written (InputError: exit 2), and so is a target
+//     that another OutputFile of the command already writes (`-o F --plot
+//     F`): the same file, or the same name in the same directory;
 //   - anything the system refuses is an OutputError (exit 1) naming the
 //     file and the system's reason (strerror).
 // finish_standard_output() gives standard output the same check.
@@ -42,8 +44,6 @@ class OutputFile {
   OutputFile& operator=(const OutputFile&) = delete;
 
   std::ostream& stream();
-  // Where another program (gnuplot) should write instead of stream().
-  const std::string& write_path() const { return write_path_; }
   const std::string& path() const { return path_; }
   // Flushes and closes, then renames onto the target: OutputError if any
   // write failed. Call once, when the command has succeeded.
@@ -53,7 +53,9 @@ class OutputFile {
   [[noreturn]] void fail(const std::string& doing, int error) const;
 
   std::string path_;      // as the user gave it, for messages
+  std::string what_;
   std::string target_;    // what commit() replaces (a link's target)
+  std::string identity_;  // the target's directory, resolved, and name
   std::string write_path_;
   bool in_place_ = false;
   bool committed_ = false;

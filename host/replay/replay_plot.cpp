@@ -6,14 +6,11 @@
 #include <string>
 
 #include "can/messages.hpp"
-#include "common/gnuplot.hpp"
 
 namespace kingpin::host {
 
-void write_replay_plot(const OutputFile& file, const std::string& title, uint64_t start_us,
-                       const std::vector<ReplayRow>& rows) {
-  const std::string terminal = gnuplot_terminal(file.path());
-  ScratchDir dir;
+view::Figure replay_figure(ScratchDir& dir, const std::string& title, uint64_t start_us,
+                           const std::vector<ReplayRow>& rows) {
   std::string data[can::kCorners];
   size_t points[can::kCorners] = {};
   {
@@ -31,28 +28,25 @@ void write_replay_plot(const OutputFile& file, const std::string& title, uint64_
       out[r.corner] << line;
       ++points[r.corner];
     }
+    for (int c = 0; c < can::kCorners; ++c) {
+      out[c].close();
+      if (!out[c]) throw std::runtime_error("--plot: cannot write the plot's data to " + data[c]);
+    }
   }
-  std::string camber, toe;
+  view::Panel camber{"log time (s)", "camber (deg)", {}};
+  view::Panel toe{"log time (s)", "toe (deg, toe-in +)", {}};
   for (int c = 0; c < can::kCorners; ++c) {
     if (points[c] == 0) continue;
-    const std::string sep = camber.empty() ? "" : ", ";
-    const std::string with = " with lines lw 2 title " + gnuplot_quoted(can::kCornerNames[c]);
-    camber += sep + gnuplot_quoted(data[c]) + " using 1:2" + with;
-    toe += sep + gnuplot_quoted(data[c]) + " using 1:3" + with;
+    camber.curves.push_back({data[c], 1, 2, false, can::kCornerNames[c]});
+    toe.curves.push_back({data[c], 1, 3, false, can::kCornerNames[c]});
   }
-  if (camber.empty()) throw std::runtime_error(file.path() + ": --plot: no valid rows to draw");
-  const std::string script = dir.file("plot.gp");
-  std::ofstream gp(script);
-  gp << "set terminal " << terminal << "\n"
-     << "set output " << gnuplot_quoted(file.write_path()) << "\n"
-     << "set key outside right\nset grid\n"
-     << "set multiplot layout 2,1 title " << gnuplot_quoted(title) << "\n"
-     << "set xlabel 'log time (s)'\n"
-     << "set ylabel 'camber (deg)'\nplot " << camber << "\n"
-     << "set ylabel 'toe (deg, toe-in +)'\nplot " << toe << "\n"
-     << "unset multiplot\n";
-  gp.close();
-  run_gnuplot(script, file.path());
+  if (camber.curves.empty()) throw std::runtime_error("--plot: no valid rows to draw");
+  view::Figure f;
+  f.title = title;
+  f.legend = view::Legend::outside_right;
+  f.separator = view::Separator::whitespace;
+  f.rows = {{camber}, {toe}};
+  return f;
 }
 
 }  // namespace kingpin::host

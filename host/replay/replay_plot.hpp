@@ -1,19 +1,20 @@
 // `kingpin replay --plot`: camber and toe against log time, one line per
-// corner (valid rows only), drawn by gnuplot.
+// corner (valid rows only), described as a view::Figure.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "common/output_file.hpp"
+#include "common/scratch_dir.hpp"
 #include "replay/replay.hpp"
+#include "view/figure.hpp"
 
 namespace kingpin::host {
 
-// Draws into `file` (FILE.png or FILE.svg; the caller commits it); time is
-// seconds since `start_us`. Throws std::runtime_error when there is nothing
-// valid to draw or gnuplot fails.
-void write_replay_plot(const OutputFile& file, const std::string& title, uint64_t start_us,
-                       const std::vector<ReplayRow>& rows);
+// The page, its data written into `dir` (which must outlive the drawing);
+// time is seconds since `start_us`. std::runtime_error when no row is
+// valid or the data cannot be written.
+view::Figure replay_figure(ScratchDir& dir, const std::string& title, uint64_t start_us,
+                           const std::vector<ReplayRow>& rows);
 
 }  // namespace kingpin::host

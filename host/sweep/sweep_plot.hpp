@@ -1,33 +1,31 @@
 // `--plot`: the seed paper's figures (camber, toe and caster against wheel
-// travel; steer and tie-rod outer X and Z against rack) drawn by gnuplot.
+// travel; steer and tie-rod outer X and Z against rack), described as a
+// view::Figure for a back end to draw.
 #pragma once
 
 #include <fstream>
 #include <string>
 
-#include "common/gnuplot.hpp"
-#include "common/output_file.hpp"
+#include "common/scratch_dir.hpp"
 #include "sweep/sweep.hpp"
 #include "sweep/sweep_csv.hpp"
 #include "sweep/sweep_record.hpp"
+#include "view/figure.hpp"
 
 namespace kingpin::host {
 
-// Rows go to a scratch data file as they come; draw() then draws into
-// `file` (FILE.png or FILE.svg: its name's extension picks the format; the
-// caller commits it). Throws InputError for another extension,
-// std::runtime_error when gnuplot fails.
+// Rows go to a scratch data file as they come; figure() then describes the
+// page over it (the data lives as long as this object). std::runtime_error
+// when the data cannot be written.
 class SweepPlot {
  public:
-  SweepPlot(const OutputFile& file, std::string title, const SweepRequest& request);
+  SweepPlot(std::string title, const SweepRequest& request);
   void add(const SweepRecord& row) { csv_.row(row); }
-  void draw();
+  view::Figure figure();
 
  private:
-  const OutputFile& file_;
   std::string title_;
   SweepRequest request_;
-  std::string terminal_;
   ScratchDir dir_;
   std::string data_;
   std::ofstream data_file_;

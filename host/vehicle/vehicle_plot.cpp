@@ -8,7 +8,6 @@
 #include <utility>
 
 #include "common/column_ranges.hpp"
-#include "common/gnuplot.hpp"
 #include "common/csv_number.hpp"
 
 namespace kingpin::host {
@@ -187,11 +186,8 @@ void keep_drawable(std::vector<Motion>& motions, const ColumnRanges& ranges) {
 
 }  // namespace
 
-VehiclePlot::VehiclePlot(const OutputFile& file, std::string title, const Car& car,
-                         const VehicleRequest& q)
-    : file_(file),
-      title_(std::move(title)),
-      terminal_(gnuplot_terminal(file.path())),
+VehiclePlot::VehiclePlot(std::string title, const Car& car, const VehicleRequest& q)
+    : title_(std::move(title)),
       grid_(q.grid),
       ranges_(vehicle_columns().size()) {
   const PlotPage page = plot_page(q, car);
@@ -231,42 +227,27 @@ size_t VehiclePlot::data_column(const char* name) const {
   std::abort();                               // every name drawn was put in
 }
 
-void VehiclePlot::draw() {
+view::Figure VehiclePlot::figure() {
   csv_.close();
   if (!csv_) throw std::runtime_error(data_ + ": write failed");
   std::vector<Motion> motions = motions_;
   keep_drawable(motions, ranges_);
-  size_t columns = 1;
-  for (const Motion& m : motions) columns = std::max(columns, m.panels.size());
-  const std::string script = dir_.file("plot.gp");
-  std::ofstream gp(script);
-  gp << "set terminal " << terminal_ << "\n"
-     << "set output " << gnuplot_quoted(file_.write_path()) << "\n"
-     << "set datafile separator ','\n"
-     << "set grid\nset key top left\n"
-     << "set multiplot layout " << std::max<size_t>(motions.size(), 1) << "," << columns
-     << " title " << gnuplot_quoted(title_) << "\n";
-  const char* style = grid_ ? "with points pt 7 ps 0.3" : "with lines lw 2";
+  view::Figure f;
+  f.title = title_;
+  f.marks = grid_ ? view::Marks::points : view::Marks::lines;
+  f.legend = view::Legend::top_left;
   for (const Motion& m : motions) {
-    const size_t x = data_column(m.x_column);
+    const int x = static_cast<int>(data_column(m.x_column));
+    std::vector<view::Panel>& row = f.rows.emplace_back();
     for (const Panel& p : m.panels) {
-      gp << "set xlabel " << gnuplot_quoted(m.x_label) << "\nset ylabel " << gnuplot_quoted(p.y_label)
-         << "\nplot ";
-      for (size_t i = 0; i < p.curves.size(); ++i) {
-        const Curve& c = p.curves[i];
-        const size_t y = data_column(c.column);
-        gp << (i ? ", " : "") << gnuplot_quoted(data_) << " using " << x << ":"
-           << (c.negate ? "(-$" + std::to_string(y) + ")" : std::to_string(y)) << " " << style
-           << " title " << gnuplot_quoted(c.title);
-      }
-      gp << "\n";
+      view::Panel& panel = row.emplace_back();
+      panel.x_label = m.x_label;
+      panel.y_label = p.y_label;
+      for (const Curve& c : p.curves)
+        panel.curves.push_back({data_, x, static_cast<int>(data_column(c.column)), c.negate, c.title});
     }
-    for (size_t i = m.panels.size(); i < columns; ++i) gp << "set multiplot next\n";
   }
-  gp << "unset multiplot\n";
-  gp.close();
-  if (!gp) throw std::runtime_error(script + ": write failed");
-  run_gnuplot(script, file_.path());
+  return f;
 }
 
 }  // namespace kingpin::host

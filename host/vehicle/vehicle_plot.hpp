@@ -1,5 +1,5 @@
 // `kingpin vehicle --plot`: the curves an engineer reads for each motion
-// swept, drawn by gnuplot (common/gnuplot.hpp):
+// swept, described as a view::Figure for a back end to draw:
 //   roll:  camber to the ground of each wheel; roll-centre height and
 //          lateral position, front and rear
 //   rack or steer: left and right road-wheel steer angles (left turn +),
@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "common/output_file.hpp"
 #include "common/column_ranges.hpp"
-#include "common/gnuplot.hpp"
+#include "common/scratch_dir.hpp"
+#include "view/figure.hpp"
 
 #include "vehicle/car.hpp"
 #include "vehicle/vehicle_record.hpp"
@@ -57,17 +57,14 @@ PlotPage plot_page(const VehicleRequest& q, const Car& car);
 
 class VehiclePlot {
  public:
-  // Into `file`, FILE.png or FILE.svg (the extension picks; InputError for
-  // another); gnuplot writes its write_path(), the caller commits it.
-  VehiclePlot(const OutputFile& file, std::string title, const Car& car, const VehicleRequest& q);
+  VehiclePlot(std::string title, const Car& car, const VehicleRequest& q);
   void add(const VehicleRecord& row);
-  // std::runtime_error when gnuplot fails.
-  void draw();
+  // The page over the rows added (their data lives as long as this
+  // object); std::runtime_error when the data could not be written.
+  view::Figure figure();
 
  private:
-  const OutputFile& file_;
   std::string title_;
-  std::string terminal_;
   bool grid_;
   std::vector<PlotMotion> motions_;
   std::vector<size_t> data_columns_;  // the vehicle columns in the data file, in order
