@@ -18,6 +18,7 @@ add_library(kingpin_host STATIC
   app/cmd_sweep.cpp
   app/cmd_tables.cpp
   app/cmd_vehicle.cpp
+  app/commands.cpp
   bridge/bridge.cpp
   bridge/latency_histogram.cpp
   canlog/candump_log.cpp

@@ -25,6 +25,9 @@ volatile std::sig_atomic_t g_report = 0;
 void on_signal(int) { g_stop = 1; }
 void on_report_signal(int) { g_report = 1; }  // SIGUSR1: the counters now, as dd does
 
+// --duration and --stats: a year at most, so microseconds fit 64 bits.
+constexpr long kMaxSeconds = 366L * 24 * 3600;
+
 struct BridgeOptions {
   std::string iface;
   CornerFiles files;
@@ -35,9 +38,15 @@ struct BridgeOptions {
   int receive_buffer = 8 << 20;
 };
 
+void check(const BridgeOptions& o) {
+  if (!(o.duration_s >= 0) || o.duration_s > kMaxSeconds)
+    throw InputError("--duration: must be between 0 and " + std::to_string(kMaxSeconds) + " s");
+  if (!(o.stats_period_s >= 0) || o.stats_period_s > kMaxSeconds)
+    throw InputError("--stats: the period must be between 0 and " + std::to_string(kMaxSeconds) + " s");
+}
+
 void run(const BridgeOptions& o) {
-  if (o.duration_s < 0) throw InputError("--duration: must not be negative");
-  if (o.stats_period_s < 0) throw InputError("--stats: the period must not be negative");
+  check(o);
   const ModuleTables tables = module_tables_from(o.car, o.files);
   std::optional<OutputFile> stats;  // opened now: a bad path fails before the run
   if (!o.stats_json.empty())
@@ -87,7 +96,7 @@ void run(const BridgeOptions& o) {
 
 }  // namespace
 
-void add_bridge_command(CLI::App& app) {
+void add_bridge_command(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<BridgeOptions>();
   CLI::App* cmd = app.add_subcommand(
       "bridge",
@@ -120,7 +129,10 @@ void add_bridge_command(CLI::App& app) {
       "Latency: from a RideHeight frame's kernel receive timestamp to its answer's send.\n"
       "Exit status: 0 stopped by a signal or --duration, 1 a system failure, 2 bad options or "
       "geometry, 3 tables the linkage cannot reach.");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, mode] {
+    if (mode == CommandMode::run) run(*o);
+    else check(*o);
+  });
 }
 
 }  // namespace kingpin::host

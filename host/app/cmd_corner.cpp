@@ -8,6 +8,7 @@
 #include "app/car_option.hpp"
 #include "common/input_error.hpp"
 #include "common/output_file.hpp"
+#include "vehicle/car_select.hpp"
 #include "model/geometry_writer.hpp"
 
 namespace kingpin::host {
@@ -42,7 +43,7 @@ void run(const CornerOptions& o) {
 
 }  // namespace
 
-void add_corner_command(CLI::App& app) {
+void add_corner_command(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<CornerOptions>();
   CLI::App* cmd = app.add_subcommand(
       "corner",
@@ -56,7 +57,10 @@ void add_corner_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "write the corner file to FILE instead of standard output (-)")
       ->transform(output_path());
   cmd->footer("Exit status: 0 done, 1 output failure, 2 bad vehicle file or options.");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, mode] {
+    if (mode == CommandMode::run) run(*o);
+    else (void)parse_corner(o->which);
+  });
 }
 
 }  // namespace kingpin::host

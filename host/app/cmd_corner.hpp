@@ -3,8 +3,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/command_mode.hpp"
+
 namespace kingpin::host {
 
-void add_corner_command(CLI::App& app);
+void add_corner_command(CLI::App& app, CommandMode mode);
 
 }  // namespace kingpin::host

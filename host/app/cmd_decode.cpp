@@ -73,7 +73,7 @@ void run(const DecodeOptions& o) {
 
 }  // namespace
 
-void add_decode_command(CLI::App& app) {
+void add_decode_command(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<DecodeOptions>();
   CLI::App* cmd = app.add_subcommand(
       "decode",
@@ -107,7 +107,9 @@ void add_decode_command(CLI::App& app) {
       "goes to standard error.\n"
       "Exit status: 0 done, 1 output failure, 2 a bad option, DBC or log line (the message names the "
       "file and line).");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, mode] {
+    if (mode == CommandMode::run) run(*o);  // its options need the DBC to check
+  });
 }
 
 }  // namespace kingpin::host

@@ -111,7 +111,7 @@ void run(ReplayOptions o) {
 
 }  // namespace
 
-void add_replay_command(CLI::App& app) {
+void add_replay_command(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<ReplayOptions>();
   CLI::App* cmd = app.add_subcommand(
       "replay",
@@ -142,7 +142,9 @@ void add_replay_command(CLI::App& app) {
       "log's time; it ticks at least every 10 ms of it. A summary goes to standard error.\n"
       "Exit status: 0 done, 1 output failure, 2 bad options, geometry or log, 3 tables the linkage "
       "cannot reach.");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, mode] {
+    if (mode == CommandMode::run) run(*o);
+  });
 }
 
 }  // namespace kingpin::host

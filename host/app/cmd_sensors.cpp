@@ -316,7 +316,7 @@ void run(const SensorsOptions& o) {
 
 }  // namespace
 
-void add_sensors_command(CLI::App& app) {
+void add_sensors_command(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<SensorsOptions>();
   CLI::App* cmd = app.add_subcommand(
       "sensors",
@@ -363,7 +363,9 @@ void add_sensors_command(CLI::App& app) {
   cmd->footer(
       "Each cycle sends the rack first, then FL, FR, RL, RR. A summary line goes to standard error.\n"
       "Exit status: 0 done (or stopped by SIGINT/SIGTERM), 1 a bus or write failure, 2 bad options or CSV.");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, mode] {
+    if (mode == CommandMode::run) run(*o);
+  });
 }
 
 }  // namespace kingpin::host

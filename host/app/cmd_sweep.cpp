@@ -32,34 +32,41 @@ struct SweepOptions {
   bool summary = false;
 };
 
-SweepRequest request_from(const SweepOptions& o, const GeometryFile& g) {
+// The request as the options give it (no default travel yet); every check
+// that needs no file.
+SweepRequest request_from(const SweepOptions& o) {
+  (void)parse_engine(o.engine);
+  check_summary_output(o.output, o.summary);
+  if (!o.plot.empty()) view::check_plot_file(o.plot);  // before any output is written
   SweepRequest q;
   q.steps = o.steps;
   q.grid = o.grid;
   if (!o.travel.empty()) q.travel = parse_range(o.travel, "--travel");
   if (!o.rack.empty()) q.rack = parse_range(o.rack, "--rack");
-  if (!q.travel.present && !q.rack.present) {
-    q.travel.present = true;
-    q.travel.from = g.table_travel.present ? g.table_travel.min : -50.0;
-    q.travel.to = g.table_travel.present ? g.table_travel.max : 50.0;
-  }
   if (q.grid && !(q.travel.present && q.rack.present))
     throw InputError("--grid needs both --travel and --rack");
   check_steps(q.steps, q.grid, 2);
   return q;
 }
 
+// Without --travel and --rack: the file's tables.travel, else -50:50.
+void default_travel(SweepRequest& q, const GeometryFile& g) {
+  if (q.travel.present || q.rack.present) return;
+  q.travel.present = true;
+  q.travel.from = g.table_travel.present ? g.table_travel.min : -50.0;
+  q.travel.to = g.table_travel.present ? g.table_travel.max : 50.0;
+}
+
 void run(const SweepOptions& o) {
   const Engine engine = parse_engine(o.engine);
-  check_summary_output(o.output, o.summary);
-  if (!o.plot.empty()) view::check_plot_file(o.plot);  // before any output is written
+  SweepRequest q = request_from(o);
   std::optional<OutputFile> csv;
   const std::vector<std::string> inputs = {o.geometry};
   if (!is_standard_output(o.output)) csv.emplace(o.output, "-o", inputs);
   std::optional<OutputFile> plot;
   if (!o.plot.empty()) plot.emplace(o.plot, "--plot", inputs);
   const GeometryFile file = load_geometry(o.geometry);
-  const SweepRequest q = request_from(o, file);
+  default_travel(q, file);
   // Each row goes to the CSV, the summary and the plot as it is solved.
   std::optional<SweepCsvWriter> rows_out;
   if (csv) rows_out.emplace(csv->stream());
@@ -85,7 +92,7 @@ void run(const SweepOptions& o) {
 
 }  // namespace
 
-void add_sweep_command(CLI::App& app) {
+void add_sweep_command(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<SweepOptions>();
   CLI::App* cmd = app.add_subcommand(
       "sweep",
@@ -120,7 +127,10 @@ void add_sweep_command(CLI::App& app) {
   cmd->footer(
       "Exit status: 0 done, 1 output failure, 2 bad geometry or options, 3 a requested pose "
       "cannot be reached (the message names it and the reachable range).");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, mode] {
+    if (mode == CommandMode::run) run(*o);
+    else (void)request_from(*o);
+  });
 }
 
 }  // namespace kingpin::host

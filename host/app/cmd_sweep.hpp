@@ -4,8 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/command_mode.hpp"
+
 namespace kingpin::host {
 
-void add_sweep_command(CLI::App& app);
+void add_sweep_command(CLI::App& app, CommandMode mode);
 
 }  // namespace kingpin::host

@@ -225,7 +225,7 @@ void run(const TablesOptions& o) {
 
 }  // namespace
 
-void add_tables_command(CLI::App& app) {
+void add_tables_command(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<TablesOptions>();
   CLI::App* cmd = app.add_subcommand(
       "tables",
@@ -244,7 +244,9 @@ void add_tables_command(CLI::App& app) {
   cmd->footer("Exit status: 0 done, 1 output failure, 2 bad geometry or options, 3 a point "
               "of the domain the linkage cannot reach, 4 the tables miss the accuracy budget "
               "(0.005 deg, 0.05 mm): nothing is emitted.");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, mode] {
+    if (mode == CommandMode::run) run(*o);
+  });
 }
 
 }  // namespace kingpin::host

@@ -5,8 +5,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/command_mode.hpp"
+
 namespace kingpin::host {
 
-void add_tables_command(CLI::App& app);
+void add_tables_command(CLI::App& app, CommandMode mode);
 
 }  // namespace kingpin::host

@@ -29,7 +29,10 @@ struct VehicleOptions {
   bool summary = false;
 };
 
+// Every check that needs no file.
 VehicleRequest request_from(const VehicleOptions& o) {
+  if (!o.plot.empty()) view::check_plot_file(o.plot);  // before any output is written
+  check_summary_output(o.output, o.summary);
   VehicleRequest q;
   q.steps = o.steps;
   q.grid = o.grid;
@@ -48,8 +51,6 @@ VehicleRequest request_from(const VehicleOptions& o) {
 }
 
 void run(const VehicleOptions& o) {
-  if (!o.plot.empty()) view::check_plot_file(o.plot);  // before any output is written
-  check_summary_output(o.output, o.summary);
   const VehicleRequest q = request_from(o);
   const Car car = load_car(o.car);
   check_vehicle_request(q, car);  // before any output
@@ -81,7 +82,7 @@ void run(const VehicleOptions& o) {
 
 }  // namespace
 
-void add_vehicle_command(CLI::App& app) {
+void add_vehicle_command(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<VehicleOptions>();
   CLI::App* cmd = app.add_subcommand(
       "vehicle",
@@ -120,7 +121,10 @@ void add_vehicle_command(CLI::App& app) {
   cmd->footer(
       "Exit status: 0 done, 1 output failure, 2 bad vehicle file or options, 3 a requested pose "
       "cannot be reached (the message names it, the wheel and its reachable range).");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, mode] {
+    if (mode == CommandMode::run) run(*o);
+    else (void)request_from(*o);
+  });
 }
 
 }  // namespace kingpin::host

@@ -2,14 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "app/cmd_bridge.hpp"
-#include "app/cmd_corner.hpp"
-#include "app/cmd_decode.hpp"
-#include "app/cmd_replay.hpp"
-#include "app/cmd_sensors.hpp"
-#include "app/cmd_sweep.hpp"
-#include "app/cmd_tables.hpp"
-#include "app/cmd_vehicle.hpp"
+#include "app/commands.hpp"
 #include "common/budget_error.hpp"
 #include "common/input_error.hpp"
 #include "common/output_file.hpp"
@@ -22,15 +15,7 @@
 int main(int argc, char** argv) {
   CLI::App app("kingpin: exact double A-arm suspension kinematics", "kingpin");
   app.set_version_flag("--version", "kingpin " KINGPIN_VERSION);
-  app.require_subcommand(1);
-  kingpin::host::add_sweep_command(app);
-  kingpin::host::add_vehicle_command(app);
-  kingpin::host::add_corner_command(app);
-  kingpin::host::add_tables_command(app);
-  kingpin::host::add_bridge_command(app);
-  kingpin::host::add_sensors_command(app);
-  kingpin::host::add_decode_command(app);
-  kingpin::host::add_replay_command(app);
+  kingpin::host::add_commands(app, kingpin::host::CommandMode::run);
   try {
     try {
       app.parse(argc, argv);
