@@ -139,9 +139,11 @@ Plan csv_plan(const SensorsOptions& o) {
 
 class LogSink {
  public:
+  // `inputs`: every file the command read (--csv, the --damper
+  // geometries), which the log must not be written over.
   LogSink(const std::string& path, const std::string& iface, uint64_t epoch_us,
-          const std::string& csv)
-      : iface_(iface), epoch_us_(epoch_us), out_(path, "--out", {csv}) {}
+          const std::vector<std::string>& inputs)
+      : iface_(iface), epoch_us_(epoch_us), out_(path, "--out", inputs) {}
   bool write(const StreamFrame& f) {
     if (g_stop != 0) return false;
     out_.stream() << format_log_line(epoch_us_ + f.time_us, iface_, f.frame) << '\n';
@@ -292,7 +294,9 @@ void run(const SensorsOptions& o) {
         throw InputError("--epoch " + o.epoch + ": expected seconds from 0 to 9999999999.999999");
       epoch_us = static_cast<uint64_t>(*us);
     }
-    log.emplace(o.out, o.log_iface, epoch_us, o.csv);
+    std::vector<std::string> inputs = {o.csv};
+    for (const std::string& text : o.dampers) inputs.push_back(parse_damper_option(text).second);
+    log.emplace(o.out, o.log_iface, epoch_us, inputs);
     where = "written to " + o.out;
   } else {
     bus.emplace(o.iface, o.fast);

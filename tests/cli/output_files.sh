@@ -93,6 +93,59 @@ expect 2 "-o $work/car.toml: is the input" "vehicle CAR -o CAR" -- \
 expect 2 "--plot $work/car.toml: is the input|must end in .png or .svg" "vehicle CAR --plot CAR" -- \
   "$kingpin" vehicle "$work/car.toml" --roll=-1:1 --plot "$work/car.toml"
 check "the vehicle file is intact" cmp -s "$src/examples/fs_car.toml" "$work/car.toml"
+# Every file each command reads, one at a time as its output: refused with
+# exit 2 naming the option and the file, and the file left as it was.
+# refuses OPTION FILE NAME -- COMMAND...
+refuses() {
+  local option=$1 file=$2 name=$3
+  shift 4
+  cp "$file" "$work/before"
+  expect 2 "^kingpin: $option $file: is the input $file; refusing to write over it$" "$name" -- "$@"
+  check "$name: the input is unchanged" cmp -s "$work/before" "$file"
+}
+cp "$src/examples/fs_front.toml" "$work/front.toml"
+cp "$rear" "$work/rear.toml"
+cp "$work/front.toml" "$work/fr.toml"
+cp "$work/rear.toml" "$work/rr.toml"
+refuses --out "$work/front.toml" "sensors --damper FL=GEO --out GEO" -- \
+  "$kingpin" sensors --duration 1 --damper "FL=$work/front.toml" --out "$work/front.toml"
+refuses --out "$work/rr.toml" "sensors: --out the second --damper's geometry" -- \
+  "$kingpin" sensors --duration 1 --damper "FL=$work/front.toml" --damper "RR=$work/rr.toml" --out "$work/rr.toml"
+refuses --out "$work/in.csv" "sensors --csv CSV --damper ... --out CSV" -- \
+  "$kingpin" sensors --csv "$work/in.csv" --damper "FL=$work/front.toml" --out "$work/in.csv"
+refuses -o "$work/car.toml" "replay --car CAR LOG -o CAR" -- \
+  "$kingpin" replay --car "$work/car.toml" "$work/copy.log" -o "$work/car.toml"
+refuses -o "$work/rear.toml" "replay: -o the --rear geometry" -- \
+  "$kingpin" replay --front "$work/front.toml" --rear "$work/rear.toml" "$work/copy.log" -o "$work/rear.toml"
+refuses -o "$work/rear.toml" "replay: -o the positional rear geometry" -- \
+  "$kingpin" replay "$work/front.toml" "$work/rear.toml" "$work/copy.log" -o "$work/rear.toml"
+refuses -o "$work/fr.toml" "replay: -o the --fr geometry" -- \
+  "$kingpin" replay --front "$work/front.toml" --fr "$work/fr.toml" "$work/copy.log" -o "$work/fr.toml"
+refuses -o "$work/rr.toml" "replay: -o the --rr geometry" -- \
+  "$kingpin" replay --front "$work/front.toml" --rear "$work/rear.toml" --rr "$work/rr.toml" "$work/copy.log" \
+  -o "$work/rr.toml"
+cp "$work/copy.log" "$work/log.png"
+refuses --plot "$work/log.png" "replay: --plot the log" -- \
+  "$kingpin" replay "$work/front.toml" "$work/log.png" --plot "$work/log.png"
+cp "$work/car.toml" "$work/car.svg"
+refuses --plot "$work/car.svg" "replay: --plot the --car file" -- \
+  "$kingpin" replay --car "$work/car.svg" "$work/copy.log" --plot "$work/car.svg"
+refuses --plot "$work/car.svg" "vehicle: --plot the vehicle file" -- \
+  "$kingpin" vehicle "$work/car.svg" --roll=-1:1 --steps 2 --plot "$work/car.svg"
+cp "$work/front.toml" "$work/front.svg"
+refuses --plot "$work/front.svg" "sweep: --plot the geometry" -- \
+  "$kingpin" sweep "$work/front.svg" --steps 2 --plot "$work/front.svg"
+refuses --emit-cpp "$work/car.toml" "tables --car CAR --emit-cpp CAR" -- \
+  "$kingpin" tables --car "$work/car.toml" --corner rr --emit-cpp "$work/car.toml"
+refuses --stats-json "$work/car.toml" "bridge --car CAR --stats-json CAR" -- \
+  "$kingpin" bridge --iface kingpin-no-such-if --car "$work/car.toml" --stats-json "$work/car.toml" --duration 0.01
+for option in rear fr rr; do
+  corners=(--front "$work/front.toml")
+  [ $option = fr ] || corners+=(--rear "$work/rear.toml")
+  [ $option = rear ] || corners+=("--$option" "$work/$option.toml")
+  refuses --stats-json "$work/$option.toml" "bridge --stats-json the --$option geometry" -- \
+    "$kingpin" bridge --iface kingpin-no-such-if "${corners[@]}" --stats-json "$work/$option.toml" --duration 0.01
+done
 # An unreachable pose leaves no CSV (nor a temporary file) behind.
 expect 3 "cannot be reached" "vehicle: an unreachable pose" -- \
   "$kingpin" vehicle "$work/car.toml" --roll=-44:44 --steps 4 -o "$work/out_vehicle.csv"
