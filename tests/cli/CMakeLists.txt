@@ -3,9 +3,11 @@ foreach(script bad_geometry sweep_cli sensors_cli)
   add_test(NAME cli.${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:kingpin>)
 endforeach()
-add_test(NAME cli.tables_cli
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tables_cli.sh $<TARGET_FILE:kingpin>
-          $<TARGET_FILE:kingpin_firmware> ${PROJECT_SOURCE_DIR})
+foreach(script tables_cli tables_car_headers)
+  add_test(NAME cli.${script}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:kingpin>
+            $<TARGET_FILE:kingpin_firmware> ${PROJECT_SOURCE_DIR})
+endforeach()
 # The CAN tools: simulated sensors, decoding and offline replay; the whole
 # car from a vehicle file; every command's output files; the coordinate
 # range, on a scaled example; damper sensors.
@@ -13,7 +15,7 @@ foreach(script decode_cli replay_cli vehicle_cli bad_vehicle output_files coordi
   add_test(NAME cli.${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:kingpin> ${PROJECT_SOURCE_DIR})
 endforeach()
-set_tests_properties(cli.bad_geometry cli.sweep_cli cli.tables_cli cli.sensors_cli cli.decode_cli
+set_tests_properties(cli.bad_geometry cli.sweep_cli cli.tables_cli cli.tables_car_headers cli.sensors_cli cli.decode_cli
   cli.replay_cli cli.vehicle_cli cli.bad_vehicle cli.output_files cli.coordinate_range
   cli.damper_sensor PROPERTIES
   FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")
