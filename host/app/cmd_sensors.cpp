@@ -235,6 +235,14 @@ void check_log_iface(const std::string& name) {
 void use_dampers(const SensorsOptions& o, Plan& plan) {
   auto lengths = std::make_shared<DamperLengths>();
   std::string slots;
+  std::string given[kSensorSlots];  // each slot's --damper, to refuse a second one
+  for (const std::string& text : o.dampers) {
+    const int slot = parse_damper_option(text).first;
+    if (!given[slot].empty())
+      throw InputError("--damper " + std::string(kSlotNames[slot]) + " is given twice (" + given[slot] +
+                       " and " + text + "): one geometry per slot");
+    given[slot] = text;
+  }
   for (const std::string& text : o.dampers) {
     const auto [slot, path] = parse_damper_option(text);
     lengths->add(slot, load_geometry(path));
@@ -360,7 +368,7 @@ void add_sensors_command(CLI::App& app) {
       ->check(not_negative());
   cmd->add_flag("--fast", o->fast, "send as fast as possible, without pacing")->needs(iface);
   cmd->add_option("--damper", o->dampers,
-                  "SLOT=GEOMETRY.toml (repeatable): that corner's Travel signal carries its damper's "
+                  "SLOT=GEOMETRY.toml (repeatable, once per slot): that corner's Travel signal carries its damper's "
                   "length change from design (longer +, 0.01 mm), from the exact engine at the "
                   "profile's wheel travel and rack (mirrored for FR, RR), for a module configured "
                   "with [sensor] kind = \"damper\"");

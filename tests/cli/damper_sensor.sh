@@ -55,6 +55,14 @@ sed '/^\[damper\]/,/^arm_point/d' "$front" >"$work/plain.toml"
 expect 2 "^kingpin: $work/plain.toml: --damper FL: the geometry has no \[damper\] table" \
   "--damper with a geometry without a damper" -- "$kingpin" sensors --out "$work/x.log" --damper "FL=$work/plain.toml"
 
+# A slot given twice is refused, naming it (it was: the last one won).
+expect 2 "^kingpin: --damper FL is given twice \(FL=$front and FL=$work/front_damper.toml\): one geometry per slot$" \
+  "--damper FL twice" -- \
+  "$kingpin" sensors --out "$work/x.log" --damper "FL=$front" --damper "RR=$rear" --damper "FL=$work/front_damper.toml"
+expect 2 "^kingpin: --damper RR is given twice \(RR=$rear and RR=$rear\)" "--damper RR twice, the same file" -- \
+  "$kingpin" sensors --out "$work/x.log" --damper "RR=$rear" --damper "RR=$rear"
+check "no log for a slot given twice" test ! -e "$work/x.log"
+
 common=(--profile lap --duration 2 --epoch 0)
 "$kingpin" sensors --out "$work/travel.log" "${common[@]}" 2>/dev/null
 "$kingpin" sensors --out "$work/damper.log" "${common[@]}" --damper "FL=$front" --damper "FR=$front" \
