@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "common/output_file.hpp"
 #include "module/configure.hpp"
 #include "model/table_accuracy.hpp"
+#include "vehicle/car_select.hpp"
 
 namespace kingpin::host {
 namespace {
@@ -139,6 +141,23 @@ void emit_cpp(std::ostream& out, const std::string& name, const std::string& arg
   out << "}}};\n}();\n\n}  // namespace kingpin::rom\n";
 }
 
+// --corner's words: "front right" as one argument (quoted, as the help
+// writes it) or two, "fr"; fl when not given.
+std::vector<std::string> wheel_words(const std::vector<std::string>& arguments) {
+  if (arguments.empty()) return {"fl"};
+  std::vector<std::string> words;
+  for (const std::string& a : arguments) {
+    std::istringstream in(a);
+    for (std::string w; in >> w;) words.push_back(w);
+  }
+  try {
+    parse_corner(words);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--corner: ") + e.what());
+  }
+  return words;
+}
+
 void print_worst(const char* name, const char* unit, double error, double travel, double rack,
                  double budget) {
   std::printf("  %-7s %.2e %-3s at travel %8.3f mm, rack %7.3f mm  (%3.0f%% of %g %s)\n", name,
@@ -167,7 +186,7 @@ void run(const TablesOptions& o) {
     file = load_geometry(o.geometry);
     default_name = identifier_from(o.geometry);
   } else {
-    const CarWheel wheel = load_car_wheel(o.car, o.corner.empty() ? std::vector<std::string>{"fl"} : o.corner);
+    const CarWheel wheel = load_car_wheel(o.car, wheel_words(o.corner));
     file = wheel.model().file;
     source = wheel.source();
     arguments = "--car " + o.car + " --corner " + corner_prefix(wheel.id);

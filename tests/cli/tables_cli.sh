@@ -99,6 +99,42 @@ printf '#include "%s"\nint main() { return kingpin::rom::corner_class.domain.ste
 check "class.toml's header names corner_class and compiles" \
   bash -c "g++ -std=c++17 -fsyntax-only -I'$src/firmware' '$work/class.cpp' 2>'$work/class_cc.txt'"
 
+# --corner takes every form its help lists, a wheel of two words as one
+# argument ("front right", as the help writes it) or two: each is the wheel
+# its short name is (the report's first line names it, and the same tables).
+car="$src/examples/fs_car.toml"
+declare -A wheel_name=([fl]="front left" [fr]="front right" [rl]="rear left" [rr]="rear right")
+for short in fl fr rl rr; do
+  "$kingpin" tables --car "$car" --corner $short >"$work/wheel_$short.txt"
+  check "--corner $short: the report names the ${wheel_name[$short]} wheel" \
+    grep -q "^$car ${wheel_name[$short]}: " "$work/wheel_$short.txt"
+done
+check "--corner fl and rr: different tables" \
+  bash -c "! cmp -s <(grep '^geometry id' '$work/wheel_fl.txt') <(grep '^geometry id' '$work/wheel_rr.txt')"
+# same_wheel SHORT NAME -- ARGS...: tables --car CAR ARGS reports SHORT's wheel.
+same_wheel() {
+  local short=$1 name=$2
+  shift 3
+  if "$kingpin" tables --car "$car" "$@" >"$work/wheel.txt" 2>"$work/wheel.err"; then
+    check "$name" cmp -s "$work/wheel.txt" "$work/wheel_$short.txt"
+  else
+    bad "$name" "exit status $?" "$(cat "$work/wheel.err")"
+  fi
+}
+for form in "front fl" "front_left fl" "front_right fr" "rear rl" "rear_left rl" "rear_right rr"; do
+  words=${form% *} short=${form#* }
+  same_wheel $short "--corner '${words/_/ }' (one argument)" -- --corner "${words/_/ }"
+  # shellcheck disable=SC2086
+  same_wheel $short "--corner ${words/_/ } (two arguments)" -- --corner ${words/_/ }
+done
+same_wheel fr "--corner=front right" -- "--corner=front right"
+same_wheel rr "--corner '  rear   right '" -- --corner "  rear   right "
+same_wheel fl "no --corner: fl" --
+expect 2 "^kingpin: --corner: expected a wheel: front\|rear \[left\|right\], or fl, fr, rl, rr; got 'front middle'$" \
+  "--corner 'front middle'" -- "$kingpin" tables --car "$car" --corner "front middle"
+expect 2 "^kingpin: --corner: expected a wheel: .*; got 'front right left'$" "--corner 'front right' left" -- \
+  "$kingpin" tables --car "$car" --corner "front right" left
+
 sed 's/^travel = .*/travel = [-60.0, 400.0]/' "$geo" >"$work/far.toml"
 expect 3 "tables: the point at travel [0-9.]+ mm, rack -?[0-9.]+ mm cannot be solved" \
   "unreachable table domain" -- "$kingpin" tables "$work/far.toml"
