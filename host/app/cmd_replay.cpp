@@ -1,5 +1,6 @@
 #include "app/cmd_replay.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -29,7 +30,16 @@ struct ReplayOptions {
   std::vector<std::string> positional;  // [FRONT [REAR]] LOG
   std::string output;
   std::string plot;
+  std::string iface;  // only this interface's frames; "" = the log must hold one
 };
+
+// "can0, can1 and can2"
+std::string names_text(const std::vector<std::string>& names) {
+  std::string text;
+  for (size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return text;
+}
 
 const char* state_name(uint8_t s) {
   switch (s) {
@@ -78,16 +88,42 @@ void run(ReplayOptions o) {
   LogFrame f;
   uint64_t start_us = 0;
   bool any = false;
+  // One bus: the module is one node, and two buses' frames merged would
+  // be each other's counter repeats. Without --iface the first frame's
+  // interface is the log's, and a frame on another is refused; with it,
+  // the other interfaces' frames are skipped (and counted).
+  std::string bus = o.iface;
+  bool have_bus = !o.iface.empty();
+  std::vector<std::string> others;  // the interfaces skipped, in order of appearance
+  uint64_t skipped = 0;
   while (reader.next(f)) {
+    if (!have_bus) {
+      bus = f.iface;
+      have_bus = true;
+    }
+    if (f.iface != bus) {
+      if (o.iface.empty())
+        reader.fail("a frame on " + f.iface + " after frames on " + bus +
+                    ": replay runs one bus and will not merge two; pick one with --iface " + bus +
+                    " or --iface " + f.iface);
+      ++skipped;
+      if (std::find(others.begin(), others.end(), f.iface) == others.end()) others.push_back(f.iface);
+      continue;
+    }
     if (!any) start_us = f.time_us;
     any = true;
     if (!replay.feed(f)) reader.fail("timestamp " + f.timestamp + " is earlier than the previous frame's");
   }
+  if (!any && skipped > 0)
+    throw InputError(log + ": --iface " + o.iface + ": no frame on it; the log's " +
+                     (others.size() == 1 ? "interface is " : "interfaces are ") + names_text(others));
   if (!file) finish_standard_output();  // before a summary that says it worked
 
   const module::Counters& c = replay.counters();
   std::ostringstream s;
-  s << "kingpin replay: " << replay.frames() << " frames, " << c.used << " used, " << c.rejected()
+  s << "kingpin replay: " << replay.frames() << " frames";
+  if (skipped > 0) s << " on " << bus << " (" << skipped << " on " << names_text(others) << " skipped)";
+  s << ", " << c.used << " used, " << c.rejected()
     << " rejected (" << c.rejected_crc << " CRC, " << c.rejected_counter << " counter, " << c.rejected_dlc
     << " DLC, " << c.rejected_not_available << " not available, " << c.ignored << " other IDs";
   if (replay.extended_frames() > 0)
@@ -127,6 +163,9 @@ void add_replay_command(CLI::App& app) {
                   "front-right geometry in the left-hand convention (default: mirror the front)");
   cmd->add_option("--rr", o->files.rear_right,
                   "rear-right geometry in the left-hand convention (default: mirror the rear)");
+  cmd->add_option("--iface", o->iface,
+                  "use only the frames of this interface (candump's name, e.g. can1; an ASC log's "
+                  "channel number): without it, a log with frames from several interfaces is refused");
   cmd->add_option("-o,--output", o->output, "write the CSV to FILE instead of standard output");
   cmd->add_option("--plot", o->plot, "draw camber and toe against time per corner to FILE.png or FILE.svg (gnuplot)");
   cmd->footer(
@@ -134,7 +173,8 @@ void add_replay_command(CLI::App& app) {
       "sensor_fault,clamped,rack_stale, decoded from the module's own frames; with --car then "
       "road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg (the road flags are the RoadCamber "
       "frame's: Valid needs all four corners, Clamped is set when any corner's estimate was). The module's clock is the "
-      "log's time; it ticks at least every 10 ms of it. A summary goes to standard error.\n"
+      "log's time; it ticks at least every 10 ms of it. The log is one bus: a log with frames from "
+      "several interfaces is refused unless --iface picks one. A summary goes to standard error.\n"
       "Exit status: 0 done, 1 output failure, 2 bad options, geometry or log, 3 tables the linkage "
       "cannot reach.");
   cmd->callback([o] { run(*o); });

@@ -3,7 +3,8 @@
 # equals `kingpin sweep --engine table` at the same travel and rack (the
 # right corners seeing the rack mirrored) within the DBC's resolution;
 # validity over a whole lap; a stalled corner's invalid rows at 10 Hz; a
-# stalled rack; faults counted; the geometry arguments; the errors.
+# stalled rack; faults counted; the geometry arguments; the errors; a log
+# of two interfaces (--iface).
 # Usage: replay_cli.sh KINGPIN SOURCE_DIR
 set -u
 kingpin=$1
@@ -145,4 +146,36 @@ expect 0 "1 gaps in the log over 1 s \\(ticked for their first second only\\)" "
   timeout 60 "$kingpin" replay "$front" "$rear" "$work/jump.log" -o "$work/jump.csv"
 check "the gap gives a few rows" test "$(wc -l <"$work/jump.csv")" -lt 100
 check "replay --help" bash -c "'$kingpin' replay --help | grep -q -- '--plot'"
+
+# --- a log of two buses: one is picked with --iface, else it is refused -----------
+# can0 carries the bump profile, can1 the steer one, 5 ms later each cycle,
+# merged in time order: the module sees one bus, and can0's and can1's
+# frames of an ID would be each other's counter repeats.
+"$kingpin" sensors --out "$work/can0.log" --profile bump --duration 1 --epoch 100 --log-iface can0 2>/dev/null
+"$kingpin" sensors --out "$work/can1.log" --profile steer --duration 1 --epoch 100.005 --log-iface can1 2>/dev/null
+sort -m "$work/can0.log" "$work/can1.log" >"$work/two.log"
+first_can1=$(grep -n ' can1 ' "$work/two.log" | head -n 1 | cut -d: -f1)
+check "the merged log holds both buses' frames, interleaved" \
+  test "$(wc -l <"$work/two.log")" -eq 1000 -a "$first_can1" -eq 6
+expect 2 "^kingpin: $work/two.log:6: a frame on can1 after frames on can0: replay runs one bus and will not merge two; pick one with --iface can0 or --iface can1$" \
+  "two interfaces without --iface: refused, naming them" -- \
+  "$kingpin" replay "$front" "$rear" "$work/two.log" -o "$work/two.csv"
+check "two interfaces without --iface: no CSV" test ! -e "$work/two.csv"
+for bus in can0 can1; do
+  "$kingpin" replay "$front" "$rear" "$work/$bus.log" -o "$work/$bus.alone.csv" 2>"$work/$bus.alone.err"
+  "$kingpin" replay "$front" "$rear" "$work/two.log" --iface $bus -o "$work/$bus.picked.csv" 2>"$work/$bus.picked.err"
+  check "--iface $bus exits 0" test $? -eq 0
+  check "--iface $bus: the rows of $bus's log alone" cmp -s "$work/$bus.alone.csv" "$work/$bus.picked.csv"
+  check "--iface $bus: no counter rejected" grep -q ' 500 used, 0 rejected (0 CRC, 0 counter' "$work/$bus.picked.err"
+done
+check "--iface: the summary counts the other bus's frames skipped" \
+  grep -q '^kingpin replay: 500 frames on can1 (500 on can0 skipped), 500 used' "$work/can1.picked.err"
+check "--iface can0 and can1 differ (bump, steer)" bash -c "! cmp -s '$work/can0.picked.csv' '$work/can1.picked.csv'"
+"$kingpin" replay "$front" "$rear" "$work/can1.log" --iface can1 -o "$work/can1.same.csv" 2>/dev/null
+check "--iface naming a one-bus log's interface: the same rows" cmp -s "$work/can1.alone.csv" "$work/can1.same.csv"
+expect 2 "^kingpin: $work/two.log: --iface can2: no frame on it; the log's interfaces are can0 and can1$" \
+  "--iface naming no interface of the log" -- "$kingpin" replay "$front" "$rear" "$work/two.log" --iface can2
+expect 2 "^kingpin: $work/can0.log: --iface vcan0: no frame on it; the log's interface is can0$" \
+  "--iface naming another interface than a one-bus log's" -- "$kingpin" replay "$front" "$work/can0.log" --iface vcan0
+check "replay --help: --iface" bash -c "'$kingpin' replay --help | grep -q -- '--iface'"
 summary
