@@ -1,6 +1,7 @@
 #include "app/cmd_replay.hpp"
 #include "app/cli_ranges.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -30,7 +31,16 @@ struct ReplayOptions {
   std::vector<std::string> positional;  // [FRONT [REAR]] LOG
   std::string output;
   std::string plot;
+  std::string iface;  // only this interface's frames; "" = the log must hold one
 };
+
+// "can0, can1 and can2"
+std::string names_text(const std::vector<std::string>& names) {
+  std::string text;
+  for (size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return text;
+}
 
 const char* state_name(uint8_t s) {
   switch (s) {
@@ -42,12 +52,13 @@ const char* state_name(uint8_t s) {
   }
 }
 
-void run(ReplayOptions o) {
+// The options with FRONT and REAR given by position moved into `files`;
+// every check that needs no file.
+ReplayOptions resolved(ReplayOptions o) {
   if (o.positional.empty() || o.positional.size() > 3)
     throw InputError("expected [FRONT.toml [REAR.toml]] LOG: at most two geometry files, then the log");
   if (!o.car.empty() && o.positional.size() > 1)
     throw InputError("--car " + o.car + " and geometry files " + o.positional[0] + ": give one or the other");
-  const std::string log = o.positional.back();
   const size_t geometries = o.positional.size() - 1;
   if (geometries >= 1) {
     if (!o.files.front.empty()) throw InputError("the front geometry is given twice (--front and " + o.positional[0] + ")");
@@ -58,6 +69,12 @@ void run(ReplayOptions o) {
     o.files.rear = o.positional[1];
   }
   if (!o.plot.empty()) view::check_plot_file(o.plot);
+  return o;
+}
+
+void run(const ReplayOptions& options) {
+  const ReplayOptions o = resolved(options);
+  const std::string& log = o.positional.back();
   const ModuleTables tables = module_tables_from(o.car, o.files);
 
   std::ifstream in;
@@ -79,16 +96,42 @@ void run(ReplayOptions o) {
   LogFrame f;
   uint64_t start_us = 0;
   bool any = false;
+  // One bus: the module is one node, and two buses' frames merged would
+  // be each other's counter repeats. Without --iface the first frame's
+  // interface is the log's, and a frame on another is refused; with it,
+  // the other interfaces' frames are skipped (and counted).
+  std::string bus = o.iface;
+  bool have_bus = !o.iface.empty();
+  std::vector<std::string> others;  // the interfaces skipped, in order of appearance
+  uint64_t skipped = 0;
   while (reader.next(f)) {
+    if (!have_bus) {
+      bus = f.iface;
+      have_bus = true;
+    }
+    if (f.iface != bus) {
+      if (o.iface.empty())
+        reader.fail("a frame on " + f.iface + " after frames on " + bus +
+                    ": replay runs one bus and will not merge two; pick one with --iface " + bus +
+                    " or --iface " + f.iface);
+      ++skipped;
+      if (std::find(others.begin(), others.end(), f.iface) == others.end()) others.push_back(f.iface);
+      continue;
+    }
     if (!any) start_us = f.time_us;
     any = true;
     if (!replay.feed(f)) reader.fail("timestamp " + f.timestamp + " is earlier than the previous frame's");
   }
+  if (!any && skipped > 0)
+    throw InputError(log + ": --iface " + o.iface + ": no frame on it; the log's " +
+                     (others.size() == 1 ? "interface is " : "interfaces are ") + names_text(others));
   if (!file) finish_standard_output();  // before a summary that says it worked
 
   const module::Counters& c = replay.counters();
   std::ostringstream s;
-  s << "kingpin replay: " << replay.frames() << " frames, " << c.used << " used, " << c.rejected()
+  s << "kingpin replay: " << replay.frames() << " frames";
+  if (skipped > 0) s << " on " << bus << " (" << skipped << " on " << names_text(others) << " skipped)";
+  s << ", " << c.used << " used, " << c.rejected()
     << " rejected (" << c.rejected_crc << " CRC, " << c.rejected_counter << " counter, " << c.rejected_dlc
     << " DLC, " << c.rejected_not_available << " not available, " << c.ignored << " other IDs";
   if (replay.extended_frames() > 0)
@@ -131,6 +174,9 @@ void add_replay_command(CLI::App& app, CommandMode mode) {
                   "front-right geometry in the left-hand convention (default: mirror the front)");
   cmd->add_option("--rr", o->files.rear_right,
                   "rear-right geometry in the left-hand convention (default: mirror the rear)");
+  cmd->add_option("--iface", o->iface,
+                  "use only the frames of this interface (candump's name, e.g. can1; an ASC log's "
+                  "channel number): without it, a log with frames from several interfaces is refused");
   cmd->add_option("-o,--output", o->output, "write the CSV to FILE instead of standard output (-)")
       ->transform(output_path());
   cmd->add_option("--plot", o->plot, "draw camber and toe against time per corner to FILE.png or FILE.svg (gnuplot)");
@@ -139,11 +185,13 @@ void add_replay_command(CLI::App& app, CommandMode mode) {
       "sensor_fault,clamped,rack_stale, decoded from the module's own frames; with --car then "
       "road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg (the road flags are the RoadCamber "
       "frame's: Valid needs all four corners, Clamped is set when any corner's estimate was). The module's clock is the "
-      "log's time; it ticks at least every 10 ms of it. A summary goes to standard error.\n"
+      "log's time; it ticks at least every 10 ms of it. The log is one bus: a log with frames from "
+      "several interfaces is refused unless --iface picks one. A summary goes to standard error.\n"
       "Exit status: 0 done, 1 output failure, 2 bad options, geometry or log, 3 tables the linkage "
       "cannot reach.");
   cmd->callback([o, mode] {
     if (mode == CommandMode::run) run(*o);
+    else (void)resolved(*o);
   });
 }
 

@@ -75,18 +75,23 @@ struct Plan {
   std::string what;  // for the summary
 };
 
-Plan profile_plan(const SensorsOptions& o) {
-  const SensorProfile profile = parse_sensor_profile(o.profile);
+// A profile's cycles: at k / rate for every k / rate < duration.
+uint64_t profile_cycles(const SensorsOptions& o) {
   if (!(o.rate_hz > 0) || o.rate_hz > kMaxRateHz)
     throw InputError("--rate: must be above 0 and at most " + seconds_text(kMaxRateHz) + " Hz");
   const double duration = o.duration_s.value_or(10.0);
   if (!(duration > 0)) throw InputError("--duration: must be above 0 s");
-  // Cycles at k / rate for every k / rate < duration.
   const double n = std::ceil(duration * o.rate_hz - 1e-9);
-  if (n > static_cast<double>(kMaxCycles))
+  if (!(n <= static_cast<double>(kMaxCycles)))
     throw InputError("--duration x --rate: more than " + std::to_string(kMaxCycles) + " cycles");
+  return static_cast<uint64_t>(n);
+}
+
+Plan profile_plan(const SensorsOptions& o) {
+  const SensorProfile profile = parse_sensor_profile(o.profile);
+  const double duration = o.duration_s.value_or(10.0);
   Plan p;
-  p.cycles = static_cast<uint64_t>(n);
+  p.cycles = profile_cycles(o);
   p.duration_s = duration;
   const double rate = o.rate_hz;
   p.source = [profile, rate](uint64_t k) {
@@ -139,20 +144,28 @@ Plan csv_plan(const SensorsOptions& o) {
 
 class LogSink {
  public:
+  // `inputs`: every file the command read (--csv, the --damper
+  // geometries), which the log must not be written over.
+  // `path` "-": standard output.
   LogSink(const std::string& path, const std::string& iface, uint64_t epoch_us,
-          const std::string& csv)
-      : iface_(iface), epoch_us_(epoch_us), out_(path, "--out", {csv}) {}
+          const std::vector<std::string>& inputs)
+      : iface_(iface), epoch_us_(epoch_us) {
+    if (!is_standard_output(path)) file_.emplace(path, "--out", inputs);
+  }
   bool write(const StreamFrame& f) {
     if (g_stop != 0) return false;
-    out_.stream() << format_log_line(epoch_us_ + f.time_us, iface_, f.frame) << '\n';
-    return static_cast<bool>(out_.stream());
+    std::ostream& out = file_ ? file_->stream() : standard_output();
+    out << format_log_line(epoch_us_ + f.time_us, iface_, f.frame) << '\n';
+    return static_cast<bool>(out);
   }
-  void finish() { out_.commit(); }
+  void finish() {
+    if (file_) file_->commit();
+  }
 
  private:
   std::string iface_;
   uint64_t epoch_us_;
-  OutputFile out_;
+  std::optional<OutputFile> file_;
 };
 
 timespec timespec_of(uint64_t us) {
@@ -230,9 +243,21 @@ void check_log_iface(const std::string& name) {
 // --damper: the slots' Travel becomes their damper's exact length change.
 // Every cycle is converted once before anything is sent, so a pose out of
 // reach is refused up front.
+void check_dampers(const SensorsOptions& o) {
+  std::string given[kSensorSlots];  // each slot's --damper, to refuse a second one
+  for (const std::string& text : o.dampers) {
+    const int slot = parse_damper_option(text).first;
+    if (!given[slot].empty())
+      throw InputError("--damper " + std::string(kSlotNames[slot]) + " is given twice (" + given[slot] +
+                       " and " + text + "): one geometry per slot");
+    given[slot] = text;
+  }
+}
+
 void use_dampers(const SensorsOptions& o, Plan& plan) {
   auto lengths = std::make_shared<DamperLengths>();
   std::string slots;
+  check_dampers(o);
   for (const std::string& text : o.dampers) {
     const auto [slot, path] = parse_damper_option(text);
     lengths->add(slot, load_geometry(path));
@@ -253,9 +278,33 @@ void use_dampers(const SensorsOptions& o, Plan& plan) {
   plan.what += "; damper lengths for " + slots;
 }
 
-void run(const SensorsOptions& o) {
+// --epoch's microseconds; InputError naming it otherwise.
+uint64_t epoch_of(const std::string& text) {
+  const auto d = parse_decimal(text);
+  const auto us = d ? round_scaled(*d, 1000000, 1) : std::nullopt;
+  if (!us || *us < 0 || *us >= int64_t{10000000000} * 1000000)
+    throw InputError("--epoch " + text + ": expected seconds from 0 to 9999999999.999999");
+  return static_cast<uint64_t>(*us);
+}
+
+// Every check that needs no file (the profile's values and --stall-at
+// against the duration excepted).
+void check(const SensorsOptions& o) {
   if (o.iface.empty() == o.out.empty()) throw InputError("give exactly one of --iface IFACE and --out FILE.log");
   if (!o.out.empty()) check_log_iface(o.log_iface);
+  if (!o.out.empty() && !o.epoch.empty()) (void)epoch_of(o.epoch);
+  if (o.csv.empty()) {
+    (void)parse_sensor_profile(o.profile);
+    (void)profile_cycles(o);
+  } else if (o.duration_s && !(*o.duration_s > 0)) {
+    throw InputError("--duration: must be above 0 s");
+  }
+  if (!o.stall.empty()) (void)parse_sensor_slot(o.stall);
+  check_dampers(o);
+}
+
+void run(const SensorsOptions& o) {
+  check(o);
   Plan plan = o.csv.empty() ? profile_plan(o) : csv_plan(o);
   use_dampers(o, plan);
 
@@ -284,16 +333,11 @@ void run(const SensorsOptions& o) {
   std::optional<BusSink> bus;
   std::string where;
   if (!o.out.empty()) {
-    uint64_t epoch_us = hal::realtime_us();
-    if (!o.epoch.empty()) {
-      const auto d = parse_decimal(o.epoch);
-      const auto us = d ? round_scaled(*d, 1000000, 1) : std::nullopt;
-      if (!us || *us < 0 || *us >= int64_t{10000000000} * 1000000)
-        throw InputError("--epoch " + o.epoch + ": expected seconds from 0 to 9999999999.999999");
-      epoch_us = static_cast<uint64_t>(*us);
-    }
-    log.emplace(o.out, o.log_iface, epoch_us, o.csv);
-    where = "written to " + o.out;
+    const uint64_t epoch_us = o.epoch.empty() ? hal::realtime_us() : epoch_of(o.epoch);
+    std::vector<std::string> inputs = {o.csv};
+    for (const std::string& text : o.dampers) inputs.push_back(parse_damper_option(text).second);
+    log.emplace(o.out, o.log_iface, epoch_us, inputs);
+    where = is_standard_output(o.out) ? "written to standard output" : "written to " + o.out;
   } else {
     bus.emplace(o.iface, o.fast);
     where = "sent on " + o.iface + (o.fast ? " (--fast)" : "");
@@ -324,7 +368,9 @@ void add_sensors_command(CLI::App& app, CommandMode mode) {
       "DBC cycle time, to a candump log or live on SocketCAN, with optional faults.");
   auto* iface = cmd->add_option("--iface", o->iface, "send on this SocketCAN interface, paced in real time");
   auto* out = cmd->add_option("--out", o->out,
-                              "write a candump -l log instead (canplayer -I FILE vcan0=vcan0 replays it)");
+                              "write a candump -l log instead (canplayer -I FILE vcan0=vcan0 replays it; "
+                              "- for standard output)")
+                  ->transform(output_path());
   iface->excludes(out);
   auto* profile = cmd->add_option("--profile", o->profile,
                                   "bump: all corners 30 sin(2pi 1.5 t) mm; steer: rack 15 sin(2pi 0.5 t) mm; "
@@ -356,7 +402,7 @@ void add_sensors_command(CLI::App& app, CommandMode mode) {
       ->check(not_negative());
   cmd->add_flag("--fast", o->fast, "send as fast as possible, without pacing")->needs(iface);
   cmd->add_option("--damper", o->dampers,
-                  "SLOT=GEOMETRY.toml (repeatable): that corner's Travel signal carries its damper's "
+                  "SLOT=GEOMETRY.toml (repeatable, once per slot): that corner's Travel signal carries its damper's "
                   "length change from design (longer +, 0.01 mm), from the exact engine at the "
                   "profile's wheel travel and rack (mirrored for FR, RR), for a module configured "
                   "with [sensor] kind = \"damper\"");
@@ -365,6 +411,7 @@ void add_sensors_command(CLI::App& app, CommandMode mode) {
       "Exit status: 0 done (or stopped by SIGINT/SIGTERM), 1 a bus or write failure, 2 bad options or CSV.");
   cmd->callback([o, mode] {
     if (mode == CommandMode::run) run(*o);
+    else check(*o);
   });
 }
 

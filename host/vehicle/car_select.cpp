@@ -1,10 +1,18 @@
 #include "vehicle/car_select.hpp"
 
+#include <sstream>
+
 #include "common/input_error.hpp"
 
 namespace kingpin::host {
 
-CornerId parse_corner(const std::vector<std::string>& w) {
+CornerId parse_corner(const std::vector<std::string>& arguments) {
+  // "front right" as one argument (quoted, as the help writes it) or two.
+  std::vector<std::string> w;
+  for (const std::string& a : arguments) {
+    std::istringstream in(a);
+    for (std::string word; in >> word;) w.push_back(word);
+  }
   const char* const short_names[] = {"fl", "fr", "rl", "rr"};
   if (w.size() == 1)
     for (int i = 0; i < 4; ++i)

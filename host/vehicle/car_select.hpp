@@ -9,7 +9,8 @@
 
 namespace kingpin::host {
 
-// InputError for anything else.
+// The words may come as one argument ("front right", as the help writes
+// it) or several. InputError for anything else.
 CornerId parse_corner(const std::vector<std::string>& words);
 
 }  // namespace kingpin::host

@@ -57,6 +57,16 @@ check "--plot path: the PNG is written under that very name" \
   bash -c 'head -c 4 "$1" | od -c | grep -q "P   N   G"' _ "a'"$'\nsystem "touch PWNED"\n#.png'
 check "--plot path: nothing hidden is left beside it" bash -c "! ls -A | grep -q \"^\\\\.a'\""
 
+# A generated header names its geometry file in a comment: the name stays
+# in the comment (were its lines code, `system "touch PWNED"` would not
+# compile).
+"$kingpin" tables "$evil-front.toml" --emit-cpp evil.hpp >/dev/null 2>&1
+check "tables --emit-cpp: the header is written" test -s evil.hpp
+check "tables --emit-cpp: a file name cannot leave its comment" \
+  bash -c 'echo "#include \"evil.hpp\"" | g++ -std=c++17 -fsyntax-only -I . -I "$1/firmware" -x c++ -' _ "$src"
+check "tables --emit-cpp: the name is shown, its newlines as %0A" \
+  grep -qF "// The real-time tables of c'\"%0Asystem \"touch PWNED\"%0A#" evil.hpp
+
 # --- every input value is finite ------------------------------------------
 car="$src/examples/fs_car.toml"
 geo="$src/examples/fs_front.toml"
@@ -95,6 +105,14 @@ check "-o - is standard output" test "$(wc -l <dash.csv)" -eq 4
 check "and no file named -" test ! -e ./-
 expect 2 "^kingpin: .*the file name is empty \(write - for standard output\)" "-o '' is refused" -- \
   "$kingpin" sweep "$geo" --steps 2 -o ""
+"$kingpin" sensors --out - --profile bump --duration 0.05 --epoch 0 >dash.log 2>/dev/null
+check "sensors --out - is standard output" grep -qE '^\(0000000000\.000000\) vcan0 130#' dash.log
+expect 2 "^kingpin: .*the file name is empty" "sensors --out '' is refused" -- \
+  "$kingpin" sensors --out "" --profile bump --duration 0.05
+"$kingpin" corner "$car" "front right" >fr.toml 2>/dev/null
+"$kingpin" corner "$car" front right >fr2.toml 2>/dev/null
+check "corner takes \"front right\" as one argument, as tables --corner does" \
+  bash -c 'test -s fr.toml && cmp -s fr.toml fr2.toml'
 expect 2 "^kingpin: -o -: with --summary" "-o - with --summary is refused" -- \
   "$kingpin" vehicle "$car" --roll=0:1 --steps 2 -o - --summary
 
