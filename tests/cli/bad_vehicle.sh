@@ -106,6 +106,26 @@ case_ ground_far 's/^ground  = 0.0 .*/ground = -1e300/' ':19: frame.ground: must
 case_ radius_tiny '/^static_camber = -1.0/a radius = 0.001' ':45: front.wheel.radius: must lie within 10..100000 mm'
 case_ tables_huge 's/^travel = \[-60.0, 60.0\]/travel = [-1e300, 60.0]/' \
   ":57: front.tables.travel: -1e\\+300 mm is beyond the tables' limit of \\+-10000 mm"
+# shifted NAME AXIS FRONT REAR: the base file with FRONT (mm) added to
+# coordinate AXIS (1 x, 2 y, 3 z) of every point of the front axle's
+# [hardpoints] and [damper], REAR to the rear's, as $work/NAME.toml.
+shifted() {
+  awk -v axis="$2" -v front="$3" -v rear="$4" '
+    /^\[/ { d = $0 ~ /^\[front\.(hardpoints|damper)\]/ ? front : $0 ~ /^\[rear\.(hardpoints|damper)\]/ ? rear : "" }
+    d != "" && /= *\[[^],]*,[^],]*,[^],]*\]/ {
+      a = index($0, "["); b = index($0, "]"); split(substr($0, a + 1, b - a - 1), v, ",")
+      v[axis] = sprintf("%.6f", v[axis] + d)
+      print substr($0, 1, a) v[1] ", " v[2] ", " v[3] substr($0, b); next }
+    { print }' "$base" >"$work/$1.toml"
+}
+# A wheelbase from the wheel centres is held to the bounds of a typed one
+# (the rear 5 mm behind the front once passed, as did 101.5 m).
+shifted wheelbase_short 1 0 1525
+expect 2 "^kingpin: $work/wheelbase_short.toml:60: rear: its wheel centres are 5.021 mm behind the front ones: the wheelbase must lie within 10..100000 mm$" \
+  "wheelbase from the wheel centres too short" -- "$kingpin" vehicle "$work/wheelbase_short.toml" --roll=0:1 --steps 1
+shifted wheelbase_long 1 2000 -98000
+expect 2 "^kingpin: $work/wheelbase_long.toml:60: rear: its wheel centres are 101530.021 mm behind" \
+  "wheelbase from the wheel centres too long" -- "$kingpin" vehicle "$work/wheelbase_long.toml" --roll=0:1 --steps 1
 case_ syntax_error 's/^upper_front      = \[ 100.0.*/upper_front = [1, 2/' ':3[34]: TOML syntax error'
 expect 2 "^kingpin: $work/none.toml: cannot open vehicle file" "missing file" -- "$kingpin" vehicle "$work/none.toml" --roll=0:1
 expect 2 "^kingpin: $work/syntax_error.toml:3[34]: TOML syntax error" "kingpin corner: the same errors" -- \
