@@ -110,6 +110,12 @@ CornerModel place(GeometryFile g, CornerId id) {
          (m.side > 0 ? "left" : "right") + " wheel must be on the " +
          (m.side > 0 ? "left" : "right") + " (check [frame] left)");
   m.lateral = round_to_quantum(cp.x);
+  // Rounded, the origin must stay off the centre plane (lateral > 0).
+  if (!(m.lateral > 0.0))
+    fail("the " + std::string(corner_name(id)) + " contact patch lies " + format_fixed(cp.x, 4) + " mm " +
+         (m.side > 0 ? "left" : "right") + " of the car's centre plane, on it to the 0.001 mm a corner's "
+         "origin is rounded to: the " + (m.side > 0 ? "left" : "right") + " wheel must be on the " +
+         (m.side > 0 ? "left" : "right") + " (check [frame] left)");
   m.forward = round_to_quantum(cp.z);
   m.ground_offset = cp.y;
   const Vec3<double> origin = {m.lateral, 0.0, m.forward};
