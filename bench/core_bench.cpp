@@ -8,7 +8,7 @@
 #include "fixed/fixed_math.hpp"
 #include "common/fixed_convert.hpp"
 #include "model/geometry_file.hpp"
-#include "model/host_tables.hpp"
+#include "calibration/host_tables.hpp"
 #include "kinematics/make_linkage.hpp"
 #include "kinematics/solver.hpp"
 #include "module/configure.hpp"

@@ -8,7 +8,7 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 # One folder per concern; includes name it ("sweep/sweep.hpp"). They point
 # one way: app -> {sweep, vehicle, replay, bridge, sensors} -> {model, canlog} -> common.
 add_library(kingpin_host STATIC
-  app/car_option.cpp
+  calibration/car_option.cpp
   app/cli_ranges.cpp
   app/cmd_bridge.cpp
   app/cmd_corner.cpp
@@ -49,11 +49,12 @@ add_library(kingpin_host STATIC
   common/scratch_dir.cpp
   model/geometry_file.cpp
   model/geometry_writer.cpp
-  model/host_tables.cpp
+  calibration/host_tables.cpp
   model/corner_record.cpp
-  model/module_setup.cpp
+  calibration/module_setup.cpp
+  calibration/rom_header.cpp
   model/reachable.cpp
-  model/table_accuracy.cpp
+  calibration/table_accuracy.cpp
   model/toml_nesting.cpp
   replay/replay.cpp
   replay/replay_plot.cpp
@@ -75,9 +76,9 @@ add_library(kingpin_host STATIC
   vehicle/car.cpp
   vehicle/car_file.cpp
   vehicle/car_select.cpp
-  vehicle/car_tables.cpp
+  calibration/car_tables.cpp
   vehicle/ground_frame.cpp
-  vehicle/module_vehicle.cpp
+  calibration/module_vehicle.cpp
   vehicle/vehicle_csv.cpp
   vehicle/vehicle_data_file.cpp
   vehicle/vehicle_frame.cpp

@@ -11,9 +11,9 @@
 #include "can/messages.hpp"
 #include "clock.hpp"
 #include "common/input_error.hpp"
-#include "app/car_option.hpp"
+#include "calibration/car_option.hpp"
 #include "common/output_file.hpp"
-#include "model/module_setup.hpp"
+#include "calibration/module_setup.hpp"
 #include "socketcan_bus.hpp"
 
 namespace kingpin::host {

@@ -5,7 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "app/car_option.hpp"
 #include "common/input_error.hpp"
 #include "common/output_file.hpp"
 #include "vehicle/car_select.hpp"

@@ -23,7 +23,7 @@
 #include "canlog/candump_log.hpp"
 #include "can/can_frame.hpp"
 #include "module/module.hpp"
-#include "model/module_setup.hpp"
+#include "calibration/module_setup.hpp"
 
 namespace kingpin::host {
 

@@ -2,7 +2,7 @@
 
 #include "fixed/fixed_math.hpp"
 #include "common/fixed_convert.hpp"
-#include "model/host_tables.hpp"
+#include "calibration/host_tables.hpp"
 #include "common/input_error.hpp"
 #include "kinematics/make_linkage.hpp"
 #include "tables/corner_tables.hpp"

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "common/input_error.hpp"
+#include "vehicle/car_file.hpp"
 
 namespace kingpin::host {
 
@@ -25,6 +26,15 @@ CornerId parse_corner(const std::vector<std::string>& arguments) {
   std::string got;
   for (const std::string& s : w) got += (got.empty() ? "" : " ") + s;
   throw InputError("expected a wheel: front|rear [left|right], or fl, fr, rl, rr; got '" + got + "'");
+}
+
+std::string CarWheel::source() const { return car.path + " " + corner_name(id); }
+
+CarWheel load_car_wheel(const std::string& path, const std::vector<std::string>& wheel) {
+  const CornerId id = parse_corner(wheel);
+  CarWheel w{load_car(path), id};
+  if (!w.car.has(id)) throw InputError(path + ": [rear]: missing table: the car has no rear axle");
+  return w;
 }
 
 }  // namespace kingpin::host

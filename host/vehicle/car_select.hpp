@@ -13,4 +13,16 @@ namespace kingpin::host {
 // it) or several. InputError for anything else.
 CornerId parse_corner(const std::vector<std::string>& words);
 
+// One wheel of a vehicle file, named as on the command line. InputError for
+// a wheel the car does not have.
+struct CarWheel {
+  Car car;
+  CornerId id;
+  const CornerModel& model() const { return car.corner(id); }
+  // "examples/fs_car.toml front right"
+  std::string source() const;
+};
+
+CarWheel load_car_wheel(const std::string& path, const std::vector<std::string>& wheel);
+
 }  // namespace kingpin::host

@@ -35,11 +35,11 @@
 #include "can/e2e.hpp"
 #include "can/messages.hpp"
 #include "common/input_error.hpp"
-#include "model/module_setup.hpp"
+#include "calibration/module_setup.hpp"
 #include "module/module.hpp"
 #include "vehicle/car_file.hpp"
-#include "vehicle/car_tables.hpp"
-#include "vehicle/module_vehicle.hpp"
+#include "calibration/car_tables.hpp"
+#include "calibration/module_vehicle.hpp"
 
 namespace {
 

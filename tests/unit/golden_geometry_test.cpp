@@ -4,7 +4,7 @@
 // the same tables from the file.
 #include "common/fixed_convert.hpp"
 #include "model/geometry_file.hpp"
-#include "model/host_tables.hpp"
+#include "calibration/host_tables.hpp"
 #include "target/default_geometry.hpp"
 #include "target/lock25_geometry.hpp"
 

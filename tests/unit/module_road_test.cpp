@@ -18,7 +18,7 @@
 #include <map>
 #include <string>
 
-#include "app/car_option.hpp"
+#include "calibration/car_option.hpp"
 #include "common/fixed_convert.hpp"
 #include "fixed/fixed_math.hpp"
 #include "kinematics/road_plane.hpp"
@@ -28,8 +28,8 @@
 #include "support/vehicle_cars.hpp"
 #include "support/vehicle_text.hpp"
 #include "vehicle/car_file.hpp"
-#include "vehicle/car_tables.hpp"
-#include "vehicle/module_vehicle.hpp"
+#include "calibration/car_tables.hpp"
+#include "calibration/module_vehicle.hpp"
 #include "vehicle/vehicle_pose.hpp"
 
 #include <CppUTest/TestHarness.h>

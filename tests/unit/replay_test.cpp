@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "canlog/candump_log.hpp"
-#include "model/module_setup.hpp"
+#include "calibration/module_setup.hpp"
 #include "replay/replay.hpp"
 #include "support/fake_bus.hpp"
 #include "support/fixed_helpers.hpp"

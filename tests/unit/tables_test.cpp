@@ -13,7 +13,7 @@
 #include "fixed/fixed_math.hpp"
 #include "common/fixed_convert.hpp"
 #include "model/geometry_file.hpp"
-#include "model/host_tables.hpp"
+#include "calibration/host_tables.hpp"
 #include "common/math_double.hpp"
 #include "kinematics/characteristics.hpp"
 #include "kinematics/make_linkage.hpp"

@@ -3,7 +3,7 @@
 // A mirrored right wheel shares its left's tables, as --front alone does.
 #pragma once
 
-#include "model/module_setup.hpp"
+#include "calibration/module_setup.hpp"
 #include "vehicle/car.hpp"
 
 namespace kingpin::host {

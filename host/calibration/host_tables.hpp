@@ -8,7 +8,7 @@
 #include <string>
 
 #include "model/geometry_file.hpp"
-#include "model/table_accuracy.hpp"
+#include "calibration/table_accuracy.hpp"
 #include "module/configure.hpp"
 #include "tables/corner_tables.hpp"
 

@@ -1,9 +1,9 @@
-#include "model/module_setup.hpp"
+#include "calibration/module_setup.hpp"
 
 #include <stdexcept>
 
 #include "common/input_error.hpp"
-#include "model/host_tables.hpp"
+#include "calibration/host_tables.hpp"
 #include "module/configure.hpp"
 
 namespace kingpin::host {

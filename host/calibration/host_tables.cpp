@@ -1,4 +1,4 @@
-#include "model/host_tables.hpp"
+#include "calibration/host_tables.hpp"
 
 #include <cstdio>
 #include <string>

@@ -1,4 +1,4 @@
-#include "vehicle/car_tables.hpp"
+#include "calibration/car_tables.hpp"
 
 namespace kingpin::host {
 

@@ -1,4 +1,4 @@
-#include "model/table_accuracy.hpp"
+#include "calibration/table_accuracy.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,7 +6,8 @@
 #include "common/fixed_convert.hpp"
 #include "kinematics/characteristics.hpp"
 #include "kinematics/solver.hpp"
-#include "sweep/sweep.hpp"
+#include "common/math_double.hpp"
+#include "common/unreachable_error.hpp"
 
 namespace kingpin::host {
 

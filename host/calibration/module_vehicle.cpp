@@ -1,10 +1,10 @@
-#include "vehicle/module_vehicle.hpp"
+#include "calibration/module_vehicle.hpp"
 
 #include <memory>
 
 #include "common/fixed_convert.hpp"
 #include "common/input_error.hpp"
-#include "vehicle/car_tables.hpp"
+#include "calibration/car_tables.hpp"
 #include "module/configure.hpp"
 
 namespace kingpin::host {

@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "model/module_setup.hpp"
+#include "calibration/module_setup.hpp"
 #include "module/vehicle_geometry.hpp"
 #include "vehicle/car.hpp"
 
