@@ -213,7 +213,7 @@ void read_wheel(const Reader& r, const toml::table& t, GeometryFile& g) {
   for (const auto& [value, key] : {std::pair{camber, "static_camber"}, std::pair{toe, "static_toe"}})
     if (std::fabs(value) >= kMaxStaticAngleDeg)
       r.fail(Reader::line_of(*t.get(key)), std::string("wheel.") + key,
-             "must lie within +-45 degrees");
+             "must lie strictly within +-45 degrees");
   g.static_camber_deg = camber;
   g.corner.static_toe_deg = toe;
   const double c = camber * kRadPerDeg;

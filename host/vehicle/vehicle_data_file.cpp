@@ -67,7 +67,8 @@ VehicleData read_vehicle_data(const TomlFields& f, const toml::table& root, cons
     d.cg_from_front = f.number(*from, "vehicle.cg_from_front");
     if (!(d.cg_from_front > 0.0 && d.cg_from_front < d.wheelbase))
       f.fail(TomlFields::line_of(*from), "vehicle.cg_from_front",
-             "must lie between the axles (0 .. " + format_fixed(d.wheelbase, 3) + " mm behind the front one)");
+             "must lie between the axles, strictly between 0 and " + format_fixed(d.wheelbase, 3) +
+                 " mm behind the front one");
   } else {
     const double w = f.number(*share, "vehicle.front_weight_share");
     if (!(w > 0.0 && w < 1.0))

@@ -45,7 +45,9 @@ case_ contact_point_off 's/^wheel_centre .*/wheel_centre = [2, 228, 0]/' \
 case_ radius_inconsistent '/^static_toe/a radius = 300' \
   ':13: hardpoints.wheel_centre: inconsistent design position'
 case_ radius_negative '/^static_toe/a radius = -228' ':18: wheel.radius: must be positive'
-case_ camber_range 's/^static_camber.*/static_camber = 60/' ':16: wheel.static_camber: must lie within'
+case_ camber_range 's/^static_camber.*/static_camber = 60/' ':16: wheel.static_camber: must lie strictly within \+-45 degrees$'
+# 45 itself is refused (the check is |angle| < 45): the message says so.
+case_ camber_45 's/^static_camber.*/static_camber = -45.0/' ':16: wheel.static_camber: must lie strictly within \+-45 degrees$'
 case_ rack_axis_zero 's/^axis.*/axis = [0, 0, 0]/' ':20: rack.axis: must not be the zero vector'
 case_ track_negative 's/^track.*/track = -1200/' ':23: vehicle.track: must be positive'
 case_ damper_arm 's/^arm .*/arm = "middle"/' ':27: damper.arm: expected "lower" or "upper"'

@@ -33,7 +33,11 @@ case_ no_vehicle '/^\[vehicle\]/,/^rack_ratio/d' ': \[vehicle\]: missing table'
 case_ no_cg_height '/^cg_height/d' ':21: vehicle.cg_height: missing key'
 case_ cg_twice '/^cg_height/a cg_from_front = 800.0' ':24: vehicle.cg_from_front: give cg_from_front or front_weight_share, not both'
 case_ cg_outside 's/^front_weight_share.*/cg_from_front = 1600.0/' \
-  ':24: vehicle.cg_from_front: must lie between the axles \(0 .. 1530.021 mm behind the front one\)'
+  ':24: vehicle.cg_from_front: must lie between the axles, strictly between 0 and 1530.021 mm behind the front one$'
+# 0 is refused (a CG over the front axle): the message states the bounds as
+# excluded, not "0 .. 1530.021".
+case_ cg_at_front_axle 's/^front_weight_share.*/cg_from_front = 0.0/' \
+  ':24: vehicle.cg_from_front: must lie between the axles, strictly between 0 and 1530.021 mm behind the front one$'
 case_ share_as_percent 's/^front_brake_share .*/front_brake_share = 65/' \
   ':25: vehicle.front_brake_share: must lie within 0..1 \(a fraction, not %\)'
 case_ brakes_word 's/^front_brakes .*/front_brakes = "middle"/' ':26: vehicle.front_brakes: expected "inboard" or "outboard", got "middle"'
