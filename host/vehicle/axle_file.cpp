@@ -21,6 +21,11 @@ constexpr double kOriginQuantumMm = 0.001;
 
 double round_to_quantum(double v) { return std::round(v / kOriginQuantumMm) * kOriginQuantumMm; }
 
+// [hardpoints] keys in PointId order.
+const char* const kHardpointNames[kHardpointCount] = {
+    "upper_front", "upper_rear",    "upper_ball_joint", "lower_front", "lower_rear",
+    "lower_ball_joint", "tie_rod_inner", "tie_rod_outer", "wheel_centre"};
+
 struct AxleTables {
   const char* name;            // "front"
   const toml::table* left;     // [front]
@@ -109,6 +114,23 @@ CornerModel place(GeometryFile g, CornerId id) {
          (m.side > 0 ? "right" : "left") + " of the car's centre plane: the " +
          (m.side > 0 ? "left" : "right") + " wheel must be on the " +
          (m.side > 0 ? "left" : "right") + " (check [frame] left)");
+  // A wheel's links are on its own side: a hard point on or across the
+  // centre plane meets or crosses the other wheel's (a car whose wishbones
+  // cross, all its points shifted across, once gave a 16 mm track and
+  // numbers for it).
+  for (int i = 0; i < kHardpointCount; ++i) {
+    const double outboard = c.points[i].x;  // from the centre plane: the corner's X before the shift
+    if (outboard > 0.0) continue;
+    const char* own = m.side > 0 ? "left" : "right";
+    const char* other = m.side > 0 ? "right" : "left";
+    throw InputError(g.path + ":" + std::to_string(g.point_line[i]) + ": " + g.hardpoints_prefix +
+                     "hardpoints." + kHardpointNames[i] + ": " +
+                     (outboard == 0.0 ? std::string("lies on the car's centre plane")
+                                      : "lies " + format_fixed(-outboard, 3) + " mm " + other +
+                                            " of the car's centre plane") +
+                     ": every hard point of the " + corner_name(id) + " wheel must lie " + own +
+                     " of it, or its links meet the " + other + " wheel's");
+  }
   m.lateral = round_to_quantum(cp.x);
   m.forward = round_to_quantum(cp.z);
   m.ground_offset = cp.y;

@@ -1,8 +1,9 @@
 // One axle of a vehicle file: [front] or [rear] with the left side's
 // tables (the keys of a corner file, in the vehicle frame) and the right
 // side's own under [AXLE.right] where given, else the left's mirrored.
-// Each wheel becomes a corner placed on the body (car.hpp); the axle's
-// track comes from its contact patches. Every problem is an InputError
+// Each wheel becomes a corner placed on the body (car.hpp), its hard points
+// all on its side of the centre plane; the axle's track comes from its
+// contact patches. Every problem is an InputError
 // "<file>:<line>: <key>: <problem>".
 #pragma once
 

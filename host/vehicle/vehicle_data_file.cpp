@@ -53,6 +53,19 @@ VehicleData read_vehicle_data(const TomlFields& f, const toml::table& root, cons
     if (!rear) f.fail(TomlFields::line_of(*t), "vehicle.wheelbase", "missing key (needed without a [rear] axle)");
     d.wheelbase = from_centres;
   }
+  // The wheel centres' spacing is the wheelbase whether typed or not (the
+  // module's axle spacing): the typed one's bounds hold for it too. (Rear
+  // wheel centres 0.02 mm behind the front ones once gave 0.0003 %
+  // anti-dive.) Blamed on the rear left's wheel centre, the rear axle's
+  // place.
+  if (rear && !length_in_range(from_centres)) {
+    const GeometryFile& rl = car.corner(CornerId::rl).file;
+    f.fail(rl.point_line[static_cast<int>(PointId::wheel_centre)],
+           rl.hardpoints_prefix + "hardpoints.wheel_centre",
+           "the wheel centres put the axles " + format_fixed(from_centres, 3) +
+               " mm apart (front.hardpoints.wheel_centre to this): the wheelbase must lie within "
+               "10..100000 mm (as a typed vehicle.wheelbase must)");
+  }
   const toml::node* h = f.find(*t, "vehicle", "cg_height", true);
   d.cg_height = f.number(*h, "vehicle.cg_height");
   if (!length_in_range(d.cg_height))

@@ -98,6 +98,45 @@ for v in 1e-300 0.5 1e300; do
 done
 case_ wheelbase_huge '/^\[rear.hardpoints\]/,$d;s/^# wheelbase.*/wheelbase = 1e308/' \
   ':22: vehicle.wheelbase: must lie within 10..100000 mm'
+# The wheelbase the wheel centres give is held to the typed one's bounds:
+# every rear x moved 1530 mm forward puts the rear wheel centres 0.020841 mm
+# behind the front ones (once 0.0003 % anti-dive and exit 0). The error
+# names the rear wheel centre, the axle's place.
+shift_rear() {  # shift_rear MM NAME: the base with every rear x (points, damper ends) moved MM forward
+  awk -v mm="$1" '/^\[/ { rear = $0 ~ /^\[rear\.(hardpoints|damper)\]/ }
+    rear && /= *\[/ { match($0, /\[ *-?[0-9.]+/); x = substr($0, RSTART + 1, RLENGTH - 1) + mm
+                       $0 = substr($0, 1, RSTART) sprintf("%.6f", x) substr($0, RSTART + RLENGTH) } { print }' \
+    "$base" >"$work/$2.toml"
+}
+shift_rear 1530 wheelbase_derived_tiny
+expect 2 "^kingpin: $work/wheelbase_derived_tiny.toml:69: rear.hardpoints.wheel_centre: the wheel centres put the axles 0.021 mm apart \(front.hardpoints.wheel_centre to this\): the wheelbase must lie within 10..100000 mm" \
+  "wheelbase_derived_tiny" -- "$kingpin" vehicle "$work/wheelbase_derived_tiny.toml" --roll=0:1 --steps 1
+# A typed 10 mm agrees (within 1 mm) with centres 9.5 mm apart; those are
+# still out of bounds. 10.5 mm apart is in bounds: the car is solved.
+shift_rear 1520.520841 wheelbase_typed_agrees
+sed -i 's/^# wheelbase.*/wheelbase = 10.0/' "$work/wheelbase_typed_agrees.toml"
+expect 2 "^kingpin: $work/wheelbase_typed_agrees.toml:69: rear.hardpoints.wheel_centre: the wheel centres put the axles 9.500 mm apart" \
+  "wheelbase_typed_agrees" -- "$kingpin" vehicle "$work/wheelbase_typed_agrees.toml" --roll=0:1 --steps 1
+shift_rear 1519.520841 wheelbase_short
+expect 0 "" "a 10.5 mm wheelbase from the wheel centres is within bounds" -- \
+  "$kingpin" vehicle "$work/wheelbase_short.toml" --roll=0:1 --steps 1
+# A wheel's hard points lie on its side of the centre plane (y = 0): every
+# front y moved 592 mm right gives a 16 mm track whose wishbones cross the
+# centre plane (once solved, exit 0). The first point across is named.
+awk '/^\[/ { front = $0 ~ /^\[front\.(hardpoints|damper)\]/ }
+  front && /= *\[/ { match($0, /, *-?[0-9.]+/); y = substr($0, RSTART + 1, RLENGTH - 1) - 592
+                      $0 = substr($0, 1, RSTART) " " sprintf("%.6f", y) substr($0, RSTART + RLENGTH) } { print }' \
+  "$base" >"$work/track_16.toml"
+expect 2 "^kingpin: $work/track_16.toml:33: front.hardpoints.upper_front: lies 322.000 mm right of the car's centre plane: every hard point of the front left wheel must lie left of it, or its links meet the right wheel's$" \
+  "track_16" -- "$kingpin" vehicle "$work/track_16.toml" --roll=0:1 --steps 1
+case_ tie_rod_on_centre_plane 's/^tie_rod_inner    = \[  70.0, 240.0/tie_rod_inner = [70.0, 0.0/' \
+  ":39: front.hardpoints.tie_rod_inner: lies on the car's centre plane: every hard point of the front left wheel must lie left of it"
+sed -e 's/^tie_rod_inner    = \[  70.0, 240.0/tie_rod_inner = [70.0, 1.0/' "$base" >"$work/tie_rod_1mm.toml"
+expect 0 "" "a tie-rod inner 1 mm left of the centre plane is on its side" -- \
+  "$kingpin" vehicle "$work/tie_rod_1mm.toml" --roll=0:1 --steps 1
+case_ right_lower_front_across '' \
+  ":$((end + 4)): front.right.hardpoints.lower_front: lies 10.000 mm left of the car's centre plane: every hard point of the front right wheel must lie right of it, or its links meet the left wheel's$" \
+  "$(sed -e 's/^lower_front .*/lower_front = [120.0, 10.0, 120.0]/' <<<"$right_points")"
 for v in 1e-300 0.5 -1e308; do
   case_ "rack_ratio_$v" "s/^rack_ratio .*/rack_ratio = $v/" \
     ':30: vehicle.rack_ratio: must lie within 1..1000 mm per steering-wheel turn, either sign'
