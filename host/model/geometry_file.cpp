@@ -306,7 +306,7 @@ void read_sensor(const Reader& r, const toml::table& root, GeometryFile& g) {
     r.fail(g.sensor_line, "sensor.kind", "expected \"wheel_travel\" or \"damper\"");
   if (kind == "damper" && !g.corner.has_damper)
     r.fail(g.sensor_line, "sensor.kind",
-           "\"damper\" needs the damper's pick-up points: add a [damper] table");
+           "\"damper\" needs the damper's pick-up points: add a [" + r.prefix() + "damper] table");
   g.sensor = kind == "damper" ? tables::TravelInput::damper : tables::TravelInput::wheel_travel;
 }
 
@@ -412,6 +412,12 @@ void TomlFields::wheel(const toml::table& parent, GeometryFile& g) const {
 void TomlFields::optional_parts(const toml::table& parent, GeometryFile& g) const {
   read_optional(reader_of(path_, prefix_, map_), parent, g);
   if (g.corner.has_damper) g.damper_prefix = prefix_;
+}
+
+void TomlFields::sensor(const toml::table& parent, GeometryFile& g) const {
+  if (parent.get("sensor") == nullptr) return;
+  read_sensor(reader_of(path_, prefix_, map_), parent, g);
+  g.sensor_prefix = prefix_;
 }
 
 namespace {

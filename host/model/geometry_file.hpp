@@ -52,12 +52,14 @@ struct GeometryFile {
   int point_line[11] = {};
   int radius_line = 0;
   int rack_axis_line = 0;
-  // Where the keys of the points, the damper and the wheel live: "" in a
-  // corner file, "front." or "front.right." in a vehicle file; and what a
-  // geometric error adds (e.g. which corner a mirrored table was for).
+  // Where the keys of the points, the damper, the wheel and the sensor
+  // live: "" in a corner file, "front." or "front.right." in a vehicle file;
+  // and what a geometric error adds (e.g. which corner a mirrored table was
+  // for).
   std::string hardpoints_prefix;
   std::string damper_prefix;
   std::string wheel_prefix;
+  std::string sensor_prefix;
   std::string fault_note;
 };
 

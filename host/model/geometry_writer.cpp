@@ -54,6 +54,7 @@ void write_geometry(std::ostream& out, const GeometryFile& g, const std::string&
     if (g.table_rack.present)
       out << "rack   = [" << shortest_decimal(g.table_rack.min) << ", " << shortest_decimal(g.table_rack.max) << "]\n";
   }
+  if (g.sensor == tables::TravelInput::damper) out << "\n[sensor]\nkind = \"damper\"\n";
 }
 
 }  // namespace kingpin::host

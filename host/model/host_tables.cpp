@@ -82,12 +82,12 @@ CornerTablesReport configure_corner_tables(const GeometryFile& g, int samples) {
       throw InputError(g.path + ": tables: a characteristic at " + std::string(where) +
                        " does not fit the tables' range (|value| < 32768)");
     case module::ConfigureStatus::damper_not_monotonic:
-      throw InputError(g.path + ":" + std::to_string(g.sensor_line) +
-                       ": sensor.kind: the damper's length does not change one way with wheel "
+      throw InputError(g.path + ":" + std::to_string(g.sensor_line) + ": " + g.sensor_prefix +
+                       "sensor.kind: the damper's length does not change one way with wheel "
                        "travel over the tables' domain (at least " +
                        std::to_string(tables::kMinDamperRatePerMille) +
                        " mm per 1000 mm everywhere), so it cannot stand for the travel: narrow "
-                       "[tables] travel or measure wheel travel");
+                       "[tables] travel or measure wheel travel" + g.fault_note);
   }
   r.dense = measure_accuracy(exact, *r.tables, samples);
   return r;

@@ -46,6 +46,9 @@ class TomlFields {
   void hardpoints(const toml::table& parent, GeometryFile& g) const;
   void wheel(const toml::table& parent, GeometryFile& g) const;
   void optional_parts(const toml::table& parent, GeometryFile& g) const;
+  // [sensor] when present (kind "wheel_travel" or "damper"; "damper" needs
+  // the damper g has by then): read after the parts, as a corner file's.
+  void sensor(const toml::table& parent, GeometryFile& g) const;
 
  private:
   std::string path_;

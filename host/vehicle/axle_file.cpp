@@ -59,9 +59,12 @@ GeometryFile read_corner(const std::string& path, const VehicleFrame& frame, con
     }
   }
   // The left's [rack], [damper] and [tables] (mirrored for the right), then
-  // the right's own [damper] over them.
+  // the right's own [damper] over them; then the sensor, the left's and the
+  // right's own over it, as a corner file reads [sensor] after its damper.
   left.optional_parts(*t.left, g);
   if (has("damper")) right.optional_parts(*t.right, g);  // [damper] only: only_keys saw to that
+  left.sensor(*t.left, g);
+  if (has("sensor")) right.sensor(*t.right, g);
   if (side == Side::right && g.has_rack_table) {
     // One rack moves both tie-rod inners the same way: for the mirrored
     // right corner, whose rack is minus the car's, its axis is the left's
@@ -159,12 +162,12 @@ AxleModel read_axle(const std::string& path, const VehicleFrame& frame, const to
   if (t == nullptr) return a;
   a.present = true;
   if (axle == Axle::front)
-    f.only_keys(*t, name, {"hardpoints", "wheel", "rack", "damper", "tables", "right"});
+    f.only_keys(*t, name, {"hardpoints", "wheel", "rack", "damper", "tables", "sensor", "right"});
   else
-    f.only_keys(*t, name, {"hardpoints", "wheel", "damper", "tables", "right"});
+    f.only_keys(*t, name, {"hardpoints", "wheel", "damper", "tables", "sensor", "right"});
   const toml::table* right = f.table(*t, "right", false);
   if (right != nullptr)
-    f.only_keys(*right, std::string(name) + ".right", {"hardpoints", "wheel", "damper"});
+    f.only_keys(*right, std::string(name) + ".right", {"hardpoints", "wheel", "damper", "sensor"});
   const AxleTables tables = {name, t, right};
   for (Side s : {Side::left, Side::right}) {
     GeometryFile g = read_corner(path, frame, tables, s, s == Side::right ? &a.side[0].file : nullptr);

@@ -3,7 +3,8 @@
 // side's own under [AXLE.right] where given, else the left's mirrored.
 // Each wheel becomes a corner placed on the body (car.hpp), its hard points
 // all on its side of the centre plane; the axle's track comes from its
-// contact patches. Every problem is an InputError
+// contact patches. [AXLE.sensor] is both wheels' [sensor], [AXLE.right.sensor]
+// the right's own. Every problem is an InputError
 // "<file>:<line>: <key>: <problem>".
 #pragma once
 

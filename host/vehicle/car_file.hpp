@@ -1,9 +1,10 @@
 // Reading a vehicle file (schema in docs/conventions.md, examples/fs_car.toml):
 // [frame], [vehicle], and each axle's left-side tables [front.hardpoints],
-// [front.wheel], [front.rack], [front.damper], [front.tables] (the same keys
-// as a corner file, in the vehicle frame), the right side mirrored unless
-// [front.right.hardpoints], [front.right.wheel] or [front.right.damper]
-// give its own; the same under [rear] (no rack: a rear corner's toe link is
+// [front.wheel], [front.rack], [front.damper], [front.tables],
+// [front.sensor] (the same keys as a corner file, in the vehicle frame),
+// the right side mirrored unless [front.right.hardpoints],
+// [front.right.wheel], [front.right.damper] or [front.right.sensor] give
+// its own; the same under [rear] (no rack: a rear corner's toe link is
 // fixed). Every problem is an InputError "<file>:<line>: <key>: <problem>".
 #pragma once
 

@@ -48,10 +48,22 @@ case_ unknown_point '/^upper_rear       = \[-120/a spring = [1, 2, 3]' ':35: fro
 case_ missing_point '/^upper_rear       = \[-120/d' ':32: front.hardpoints.upper_rear: missing key'
 case_ short_point 's/^upper_rear       = \[-120.*/upper_rear = [-120, 270]/' \
   ':34: front.hardpoints.upper_rear: expected an array of 3 numbers .*got 2 elements'
-case_ rear_rack '' ":$end: rear.rack: unknown key \(expected one of hardpoints, wheel, damper, tables, right\)" \
+case_ rear_rack '' ":$end: rear.rack: unknown key \(expected one of hardpoints, wheel, damper, tables, sensor, right\)" \
   $'[rear.rack]\naxis = [0.0, 1.0, 0.0]'
-case_ right_rack '' ":$end: front.right.rack: unknown key \(expected one of hardpoints, wheel, damper\)" \
+case_ right_rack '' ":$end: front.right.rack: unknown key \(expected one of hardpoints, wheel, damper, sensor\)" \
   $'[front.right.rack]\naxis = [0.0, 1.0, 0.0]'
+# [AXLE.sensor] and [AXLE.right.sensor]: a corner file's [sensor], its
+# errors named by the vehicle file's keys.
+case_ sensor_kind '' ":$((end + 1)): front.sensor.kind: expected \"wheel_travel\" or \"damper\"$" \
+  $'[front.sensor]\nkind = "laser"'
+case_ right_sensor_kind '' ":$((end + 1)): rear.right.sensor.kind: expected \"wheel_travel\" or \"damper\"$" \
+  $'[rear.right.sensor]\nkind = "potentiometer"'
+case_ sensor_unknown_key '' ":$((end + 2)): front.sensor.range: unknown key \(expected one of kind\)$" \
+  $'[front.sensor]\nkind = "damper"\nrange = 90'
+case_ sensor_without_kind '' ":$end: front.sensor.kind: missing key$" $'[front.sensor]'
+case_ sensor_damper_without_damper '/^\[rear.damper\]/,/^arm_point/d' \
+  ":$((end - 3)): rear.sensor.kind: \"damper\" needs the damper's pick-up points: add a \[rear.damper\] table$" \
+  $'[rear.sensor]\nkind = "damper"'
 case_ right_missing_point '' ":$end: front.right.hardpoints.upper_rear: missing key" \
   $'[front.right.hardpoints]\nupper_front = [100.0, -270.0, 290.0]'
 case_ contact_patch_off_ground '/^static_camber = -1.0/a radius = 226.0' \
@@ -98,6 +110,14 @@ for v in 1e-300 0.5 1e300; do
 done
 case_ wheelbase_huge '/^\[rear.hardpoints\]/,$d;s/^# wheelbase.*/wheelbase = 1e308/' \
   ':22: vehicle.wheelbase: must lie within 10..100000 mm'
+# A damper laid along the lower wishbone's pivot axis from its arm point is
+# shortest at design, longer either way: it cannot stand for the travel.
+# Refused when the tables are built, naming the vehicle file's key and the
+# wheel (the corner file's error said "sensor.kind").
+sed -e 's/^chassis   = \[-10.0, 350.0, 480.0\]/chassis   = [295.0, 540.0, 125.0]/' "$base" >"$work/damper_across.toml"
+printf '\n[front.sensor]\nkind = "damper"\n' >>"$work/damper_across.toml"
+expect 2 "^kingpin: $work/damper_across.toml:$((end + 2)): front.sensor.kind: the damper's length does not change one way with wheel travel .* \(the front right wheel, in the right side's mirrored frame\)$" \
+  "a damper sensor that is not monotonic" -- "$kingpin" tables --car "$work/damper_across.toml" --corner fr
 # The wheelbase the wheel centres give is held to the typed one's bounds:
 # every rear x moved 1530 mm forward puts the rear wheel centres 0.020841 mm
 # behind the front ones (once 0.0003 % anti-dive and exit 0). The error

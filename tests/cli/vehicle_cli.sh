@@ -166,6 +166,60 @@ expect 2 "give one or the other" "bridge --car with --front too" -- \
   "$kingpin" bridge --iface vcan0 --car "$car" --front "$work/fl.toml" --duration 0.1
 expect 2 "give one or the other" "tables --car with a geometry file too" -- "$kingpin" tables "$work/fl.toml" --car "$car"
 
+# --- damper sensors in the vehicle file: [AXLE.sensor], [AXLE.right.sensor] ---
+# The car's module tables are its corner files' with [sensor] kind =
+# "damper" appended by hand (not by kingpin corner): the same tables, the
+# damper table among them, the same GeometryId line, bit for bit.
+sensor() { printf '\n[%s.sensor]\nkind = "%s"\n' "$1" "$2"; }
+with_damper() { cat "$1"; printf '\n[sensor]\nkind = "damper"\n'; }
+{ cat "$car"; sensor front damper; sensor rear damper; } >"$work/car_damper.toml"
+"$kingpin" corner "$car" rr -o "$work/rr.toml"
+for c in fl fr rl rr; do
+  with_damper "$work/$c.toml" >"$work/${c}_damper.toml"
+  "$kingpin" tables --car "$work/car_damper.toml" --corner $c >"$work/car_damper_$c.txt"
+  check "tables --car with [front.sensor] and [rear.sensor]: $c is its corner file with [sensor] damper" \
+    cmp -s <(tail -n +2 "$work/car_damper_$c.txt") <("$kingpin" tables "$work/${c}_damper.toml" | tail -n +2)
+  check "tables --car: $c has the damper table" grep -q '^travel sensor: damper, ' "$work/car_damper_$c.txt"
+done
+id_damper=$(grep '^geometry id: 0x' "$work/car_damper_fl.txt")
+check "tables --car: the damper sensor changes the GeometryId" \
+  test -n "$id_damper" -a "$id_damper" != "$("$kingpin" tables --car "$car" | grep '^geometry id: 0x')"
+# The module on damper-length streams: replay --car of that car is replay of
+# its corner files with [sensor] damper, and not the wheel-travel car's.
+"$kingpin" sensors --profile lap --duration 1 --out "$work/lap_damper.log" --epoch 1000 \
+  --damper "FL=$work/fl.toml" --damper "FR=$work/fl.toml" --damper "RL=$work/rl.toml" --damper "RR=$work/rl.toml" 2>/dev/null
+"$kingpin" replay --car "$work/car_damper.toml" "$work/lap_damper.log" -o "$work/car_damper.out" 2>/dev/null
+"$kingpin" replay --front "$work/fl_damper.toml" --rear "$work/rl_damper.toml" "$work/lap_damper.log" \
+  -o "$work/files_damper.out" 2>/dev/null
+"$kingpin" replay --car "$car" "$work/lap_damper.log" -o "$work/car_travel.out" 2>/dev/null
+check "replay --car with damper sensors = replay of its corner files with [sensor] damper" \
+  cmp -s <(cut -d, -f1-12 "$work/car_damper.out") "$work/files_damper.out"
+check "replay --car with damper sensors ran the lap" test "$(wc -l <"$work/files_damper.out")" -gt 100
+check "replay --car: the damper sensors are used (not the wheel-travel car's alignment)" \
+  bash -c "test -s '$work/car_damper.out' && ! cmp -s '$work/car_damper.out' '$work/car_travel.out'"
+# The right side's own [front.right.sensor] over the left's: the front right
+# measures wheel travel (its tables the plain corner's), the front left the
+# damper; replay --car is replay with --fr the plain front right.
+{ cat "$car"; sensor front damper; sensor front.right wheel_travel; } >"$work/car_fr_travel.toml"
+check "[front.right.sensor] wheel_travel: fr's tables are the plain corner file's" \
+  cmp -s <("$kingpin" tables --car "$work/car_fr_travel.toml" --corner fr | tail -n +2) \
+         <("$kingpin" tables "$work/fr.toml" | tail -n +2)
+check "[front.right.sensor] wheel_travel: fl's are still the damper's" \
+  cmp -s <("$kingpin" tables --car "$work/car_fr_travel.toml" --corner fl | tail -n +2) \
+         <("$kingpin" tables "$work/fl_damper.toml" | tail -n +2)
+"$kingpin" sensors --profile lap --duration 1 --out "$work/lap_fl_damper.log" --epoch 1000 \
+  --damper "FL=$work/fl.toml" 2>/dev/null
+"$kingpin" replay --car "$work/car_fr_travel.toml" "$work/lap_fl_damper.log" -o "$work/car_fr.out" 2>/dev/null
+"$kingpin" replay --front "$work/fl_damper.toml" --fr "$work/fr.toml" --rear "$work/rl.toml" \
+  "$work/lap_fl_damper.log" -o "$work/files_fr.out" 2>/dev/null
+check "replay --car with [front.right.sensor] = replay --front (damper) --fr (wheel travel)" \
+  cmp -s <(cut -d, -f1-12 "$work/car_fr.out") "$work/files_fr.out"
+check "replay --car with [front.right.sensor] ran the lap" test "$(wc -l <"$work/files_fr.out")" -gt 100
+# kingpin corner writes a damper wheel's [sensor]: its file gives the same tables.
+"$kingpin" corner "$work/car_damper.toml" rl -o "$work/rl_written.toml"
+check "kingpin corner writes [sensor] kind = \"damper\"" \
+  cmp -s <("$kingpin" tables "$work/rl_written.toml" | tail -n +2) <("$kingpin" tables "$work/rl_damper.toml" | tail -n +2)
+
 # --- the Lotus-frame road car --------------------------------------------------
 "$kingpin" corner "$road" front -o "$work/road_fl.toml"
 "$kingpin" sweep "$work/road_fl.toml" --travel=-80:80 --steps 8 >"$work/road_fl.csv"
