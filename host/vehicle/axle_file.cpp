@@ -21,6 +21,11 @@ constexpr double kOriginQuantumMm = 0.001;
 
 double round_to_quantum(double v) { return std::round(v / kOriginQuantumMm) * kOriginQuantumMm; }
 
+// [hardpoints] keys in PointId order.
+const char* const kHardpointNames[kHardpointCount] = {
+    "upper_front", "upper_rear",    "upper_ball_joint", "lower_front", "lower_rear",
+    "lower_ball_joint", "tie_rod_inner", "tie_rod_outer", "wheel_centre"};
+
 struct AxleTables {
   const char* name;            // "front"
   const toml::table* left;     // [front]
@@ -54,9 +59,12 @@ GeometryFile read_corner(const std::string& path, const VehicleFrame& frame, con
     }
   }
   // The left's [rack], [damper] and [tables] (mirrored for the right), then
-  // the right's own [damper] over them.
+  // the right's own [damper] over them; then the sensor, the left's and the
+  // right's own over it, as a corner file reads [sensor] after its damper.
   left.optional_parts(*t.left, g);
   if (has("damper")) right.optional_parts(*t.right, g);  // [damper] only: only_keys saw to that
+  left.sensor(*t.left, g);
+  if (has("sensor")) right.sensor(*t.right, g);
   if (side == Side::right && g.has_rack_table) {
     // One rack moves both tie-rod inners the same way: for the mirrored
     // right corner, whose rack is minus the car's, its axis is the left's
@@ -109,6 +117,23 @@ CornerModel place(GeometryFile g, CornerId id) {
          (m.side > 0 ? "right" : "left") + " of the car's centre plane: the " +
          (m.side > 0 ? "left" : "right") + " wheel must be on the " +
          (m.side > 0 ? "left" : "right") + " (check [frame] left)");
+  // A wheel's links are on its own side: a hard point on or across the
+  // centre plane meets or crosses the other wheel's (a car whose wishbones
+  // cross, all its points shifted across, once gave a 16 mm track and
+  // numbers for it).
+  for (int i = 0; i < kHardpointCount; ++i) {
+    const double outboard = c.points[i].x;  // from the centre plane: the corner's X before the shift
+    if (outboard > 0.0) continue;
+    const char* own = m.side > 0 ? "left" : "right";
+    const char* other = m.side > 0 ? "right" : "left";
+    throw InputError(g.path + ":" + std::to_string(g.point_line[i]) + ": " + g.hardpoints_prefix +
+                     "hardpoints." + kHardpointNames[i] + ": " +
+                     (outboard == 0.0 ? std::string("lies on the car's centre plane")
+                                      : "lies " + format_fixed(-outboard, 3) + " mm " + other +
+                                            " of the car's centre plane") +
+                     ": every hard point of the " + corner_name(id) + " wheel must lie " + own +
+                     " of it, or its links meet the " + other + " wheel's");
+  }
   m.lateral = round_to_quantum(cp.x);
   // Rounded, the origin must stay off the centre plane (lateral > 0).
   if (!(m.lateral > 0.0))
@@ -143,12 +168,12 @@ AxleModel read_axle(const std::string& path, const VehicleFrame& frame, const to
   if (t == nullptr) return a;
   a.present = true;
   if (axle == Axle::front)
-    f.only_keys(*t, name, {"hardpoints", "wheel", "rack", "damper", "tables", "right"});
+    f.only_keys(*t, name, {"hardpoints", "wheel", "rack", "damper", "tables", "sensor", "right"});
   else
-    f.only_keys(*t, name, {"hardpoints", "wheel", "damper", "tables", "right"});
+    f.only_keys(*t, name, {"hardpoints", "wheel", "damper", "tables", "sensor", "right"});
   const toml::table* right = f.table(*t, "right", false);
   if (right != nullptr)
-    f.only_keys(*right, std::string(name) + ".right", {"hardpoints", "wheel", "damper"});
+    f.only_keys(*right, std::string(name) + ".right", {"hardpoints", "wheel", "damper", "sensor"});
   const AxleTables tables = {name, t, right};
   for (Side s : {Side::left, Side::right}) {
     GeometryFile g = read_corner(path, frame, tables, s, s == Side::right ? &a.side[0].file : nullptr);

@@ -33,7 +33,11 @@ case_ no_vehicle '/^\[vehicle\]/,/^rack_ratio/d' ': \[vehicle\]: missing table'
 case_ no_cg_height '/^cg_height/d' ':21: vehicle.cg_height: missing key'
 case_ cg_twice '/^cg_height/a cg_from_front = 800.0' ':24: vehicle.cg_from_front: give cg_from_front or front_weight_share, not both'
 case_ cg_outside 's/^front_weight_share.*/cg_from_front = 1600.0/' \
-  ':24: vehicle.cg_from_front: must lie between the axles \(0 .. 1530.021 mm behind the front one\)'
+  ':24: vehicle.cg_from_front: must lie between the axles, strictly between 0 and 1530.021 mm behind the front one$'
+# 0 is refused (a CG over the front axle): the message states the bounds as
+# excluded, not "0 .. 1530.021".
+case_ cg_at_front_axle 's/^front_weight_share.*/cg_from_front = 0.0/' \
+  ':24: vehicle.cg_from_front: must lie between the axles, strictly between 0 and 1530.021 mm behind the front one$'
 case_ share_as_percent 's/^front_brake_share .*/front_brake_share = 65/' \
   ':25: vehicle.front_brake_share: must lie within 0..1 \(a fraction, not %\)'
 case_ brakes_word 's/^front_brakes .*/front_brakes = "middle"/' ':26: vehicle.front_brakes: expected "inboard" or "outboard", got "middle"'
@@ -44,10 +48,22 @@ case_ unknown_point '/^upper_rear       = \[-120/a spring = [1, 2, 3]' ':35: fro
 case_ missing_point '/^upper_rear       = \[-120/d' ':32: front.hardpoints.upper_rear: missing key'
 case_ short_point 's/^upper_rear       = \[-120.*/upper_rear = [-120, 270]/' \
   ':34: front.hardpoints.upper_rear: expected an array of 3 numbers .*got 2 elements'
-case_ rear_rack '' ":$end: rear.rack: unknown key \(expected one of hardpoints, wheel, damper, tables, right\)" \
+case_ rear_rack '' ":$end: rear.rack: unknown key \(expected one of hardpoints, wheel, damper, tables, sensor, right\)" \
   $'[rear.rack]\naxis = [0.0, 1.0, 0.0]'
-case_ right_rack '' ":$end: front.right.rack: unknown key \(expected one of hardpoints, wheel, damper\)" \
+case_ right_rack '' ":$end: front.right.rack: unknown key \(expected one of hardpoints, wheel, damper, sensor\)" \
   $'[front.right.rack]\naxis = [0.0, 1.0, 0.0]'
+# [AXLE.sensor] and [AXLE.right.sensor]: a corner file's [sensor], its
+# errors named by the vehicle file's keys.
+case_ sensor_kind '' ":$((end + 1)): front.sensor.kind: expected \"wheel_travel\" or \"damper\"$" \
+  $'[front.sensor]\nkind = "laser"'
+case_ right_sensor_kind '' ":$((end + 1)): rear.right.sensor.kind: expected \"wheel_travel\" or \"damper\"$" \
+  $'[rear.right.sensor]\nkind = "potentiometer"'
+case_ sensor_unknown_key '' ":$((end + 2)): front.sensor.range: unknown key \(expected one of kind\)$" \
+  $'[front.sensor]\nkind = "damper"\nrange = 90'
+case_ sensor_without_kind '' ":$end: front.sensor.kind: missing key$" $'[front.sensor]'
+case_ sensor_damper_without_damper '/^\[rear.damper\]/,/^arm_point/d' \
+  ":$((end - 3)): rear.sensor.kind: \"damper\" needs the damper's pick-up points: add a \[rear.damper\] table$" \
+  $'[rear.sensor]\nkind = "damper"'
 case_ right_missing_point '' ":$end: front.right.hardpoints.upper_rear: missing key" \
   $'[front.right.hardpoints]\nupper_front = [100.0, -270.0, 290.0]'
 case_ contact_patch_off_ground '/^static_camber = -1.0/a radius = 226.0' \
@@ -94,6 +110,53 @@ for v in 1e-300 0.5 1e300; do
 done
 case_ wheelbase_huge '/^\[rear.hardpoints\]/,$d;s/^# wheelbase.*/wheelbase = 1e308/' \
   ':22: vehicle.wheelbase: must lie within 10..100000 mm'
+# A damper laid along the lower wishbone's pivot axis from its arm point is
+# shortest at design, longer either way: it cannot stand for the travel.
+# Refused when the tables are built, naming the vehicle file's key and the
+# wheel (the corner file's error said "sensor.kind").
+sed -e 's/^chassis   = \[-10.0, 350.0, 480.0\]/chassis   = [295.0, 540.0, 125.0]/' "$base" >"$work/damper_across.toml"
+printf '\n[front.sensor]\nkind = "damper"\n' >>"$work/damper_across.toml"
+expect 2 "^kingpin: $work/damper_across.toml:$((end + 2)): front.sensor.kind: the damper's length does not change one way with wheel travel .* \(the front right wheel, in the right side's mirrored frame\)$" \
+  "a damper sensor that is not monotonic" -- "$kingpin" tables --car "$work/damper_across.toml" --corner fr
+# The wheelbase the wheel centres give is held to the typed one's bounds:
+# every rear x moved 1530 mm forward puts the rear wheel centres 0.020841 mm
+# behind the front ones (once 0.0003 % anti-dive and exit 0). The error
+# names the rear wheel centre, the axle's place.
+shift_rear() {  # shift_rear MM NAME: the base with every rear x (points, damper ends) moved MM forward
+  awk -v mm="$1" '/^\[/ { rear = $0 ~ /^\[rear\.(hardpoints|damper)\]/ }
+    rear && /= *\[/ { match($0, /\[ *-?[0-9.]+/); x = substr($0, RSTART + 1, RLENGTH - 1) + mm
+                       $0 = substr($0, 1, RSTART) sprintf("%.6f", x) substr($0, RSTART + RLENGTH) } { print }' \
+    "$base" >"$work/$2.toml"
+}
+shift_rear 1530 wheelbase_derived_tiny
+expect 2 "^kingpin: $work/wheelbase_derived_tiny.toml:69: rear.hardpoints.wheel_centre: the wheel centres put the axles 0.021 mm apart \(front.hardpoints.wheel_centre to this\): the wheelbase must lie within 10..100000 mm" \
+  "wheelbase_derived_tiny" -- "$kingpin" vehicle "$work/wheelbase_derived_tiny.toml" --roll=0:1 --steps 1
+# A typed 10 mm agrees (within 1 mm) with centres 9.5 mm apart; those are
+# still out of bounds. 10.5 mm apart is in bounds: the car is solved.
+shift_rear 1520.520841 wheelbase_typed_agrees
+sed -i 's/^# wheelbase.*/wheelbase = 10.0/' "$work/wheelbase_typed_agrees.toml"
+expect 2 "^kingpin: $work/wheelbase_typed_agrees.toml:69: rear.hardpoints.wheel_centre: the wheel centres put the axles 9.500 mm apart" \
+  "wheelbase_typed_agrees" -- "$kingpin" vehicle "$work/wheelbase_typed_agrees.toml" --roll=0:1 --steps 1
+shift_rear 1519.520841 wheelbase_short
+expect 0 "" "a 10.5 mm wheelbase from the wheel centres is within bounds" -- \
+  "$kingpin" vehicle "$work/wheelbase_short.toml" --roll=0:1 --steps 1
+# A wheel's hard points lie on its side of the centre plane (y = 0): every
+# front y moved 592 mm right gives a 16 mm track whose wishbones cross the
+# centre plane (once solved, exit 0). The first point across is named.
+awk '/^\[/ { front = $0 ~ /^\[front\.(hardpoints|damper)\]/ }
+  front && /= *\[/ { match($0, /, *-?[0-9.]+/); y = substr($0, RSTART + 1, RLENGTH - 1) - 592
+                      $0 = substr($0, 1, RSTART) " " sprintf("%.6f", y) substr($0, RSTART + RLENGTH) } { print }' \
+  "$base" >"$work/track_16.toml"
+expect 2 "^kingpin: $work/track_16.toml:33: front.hardpoints.upper_front: lies 322.000 mm right of the car's centre plane: every hard point of the front left wheel must lie left of it, or its links meet the right wheel's$" \
+  "track_16" -- "$kingpin" vehicle "$work/track_16.toml" --roll=0:1 --steps 1
+case_ tie_rod_on_centre_plane 's/^tie_rod_inner    = \[  70.0, 240.0/tie_rod_inner = [70.0, 0.0/' \
+  ":39: front.hardpoints.tie_rod_inner: lies on the car's centre plane: every hard point of the front left wheel must lie left of it"
+sed -e 's/^tie_rod_inner    = \[  70.0, 240.0/tie_rod_inner = [70.0, 1.0/' "$base" >"$work/tie_rod_1mm.toml"
+expect 0 "" "a tie-rod inner 1 mm left of the centre plane is on its side" -- \
+  "$kingpin" vehicle "$work/tie_rod_1mm.toml" --roll=0:1 --steps 1
+case_ right_lower_front_across '' \
+  ":$((end + 4)): front.right.hardpoints.lower_front: lies 10.000 mm left of the car's centre plane: every hard point of the front right wheel must lie right of it, or its links meet the left wheel's$" \
+  "$(sed -e 's/^lower_front .*/lower_front = [120.0, 10.0, 120.0]/' <<<"$right_points")"
 for v in 1e-300 0.5 -1e308; do
   case_ "rack_ratio_$v" "s/^rack_ratio .*/rack_ratio = $v/" \
     ':30: vehicle.rack_ratio: must lie within 1..1000 mm per steering-wheel turn, either sign'
