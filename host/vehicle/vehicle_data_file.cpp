@@ -52,11 +52,6 @@ VehicleData read_vehicle_data(const TomlFields& f, const toml::table& root, cons
   } else {
     if (!rear) f.fail(TomlFields::line_of(*t), "vehicle.wheelbase", "missing key (needed without a [rear] axle)");
     d.wheelbase = from_centres;
-    // Held to the typed one's bounds: the axles 5 mm apart once passed.
-    if (!length_in_range(d.wheelbase))
-      f.fail(TomlFields::line_of(*root.get("rear")), "rear",
-             "its wheel centres are " + format_fixed(from_centres, 3) +
-                 " mm behind the front ones: the wheelbase must lie within 10..100000 mm");
   }
   // The wheel centres' spacing is the wheelbase whether typed or not (the
   // module's axle spacing): the typed one's bounds hold for it too. (Rear

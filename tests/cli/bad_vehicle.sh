@@ -183,17 +183,18 @@ shifted() {
 }
 # A wheelbase from the wheel centres is held to the bounds of a typed one
 # (the rear 5 mm behind the front once passed, as did 101.5 m)...
-shifted wheelbase_short 1 0 1525
-expect 2 "^kingpin: $work/wheelbase_short.toml:60: rear: its wheel centres are 5.021 mm behind the front ones: the wheelbase must lie within 10..100000 mm$" \
-  "wheelbase from the wheel centres too short" -- "$kingpin" vehicle "$work/wheelbase_short.toml" --roll=0:1 --steps 1
+shifted wheelbase_5mm 1 0 1525
+expect 2 "^kingpin: $work/wheelbase_5mm.toml:69: rear.hardpoints.wheel_centre: the wheel centres put the axles 5.021 mm apart \(front.hardpoints.wheel_centre to this\): the wheelbase must lie within 10..100000 mm" \
+  "wheelbase from the wheel centres too short" -- "$kingpin" vehicle "$work/wheelbase_5mm.toml" --roll=0:1 --steps 1
 shifted wheelbase_long 1 2000 -98000
-expect 2 "^kingpin: $work/wheelbase_long.toml:60: rear: its wheel centres are 101530.021 mm behind" \
+expect 2 "^kingpin: $work/wheelbase_long.toml:69: rear.hardpoints.wheel_centre: the wheel centres put the axles 101530.021 mm apart" \
   "wheelbase from the wheel centres too long" -- "$kingpin" vehicle "$work/wheelbase_long.toml" --roll=0:1 --steps 1
 # ... and a wheel whose contact patch is within 0.0005 mm left of the
-# centre plane, so its corner's origin rounds onto it, is refused (it
-# passed, lateral 0, a 0.0006 mm track).
+# centre plane (it passed, lateral 0, a 0.0006 mm track) is refused: its
+# inner pivots lie across the plane (the contact patch's own rounding
+# check in axle_file.cpp stands behind that one).
 shifted on_centre_plane 2 -599.9997 0
-expect 2 "^kingpin: $work/on_centre_plane.toml:41: front.hardpoints.wheel_centre: the front left contact patch lies 0.000[0-9] mm left of the car's centre plane, on it to the 0.001 mm" \
+expect 2 "^kingpin: $work/on_centre_plane.toml:33: front.hardpoints.upper_front: lies [0-9.]+ mm right of the car's centre plane" \
   "a contact patch on the centre plane to the rounding" -- "$kingpin" vehicle "$work/on_centre_plane.toml" --roll=0:1 --steps 1
 case_ syntax_error 's/^upper_front      = \[ 100.0.*/upper_front = [1, 2/' ':3[34]: TOML syntax error'
 expect 2 "^kingpin: $work/none.toml: cannot open vehicle file" "missing file" -- "$kingpin" vehicle "$work/none.toml" --roll=0:1
