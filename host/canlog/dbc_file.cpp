@@ -6,9 +6,9 @@
 #include "canlog/dbc_build.hpp"
 #include "canlog/dbc_tokens.hpp"
 #include "canlog/digits.hpp"
-#include "canlog/printable.hpp"
 #include "canlog/signal_steps.hpp"
 #include "common/input_error.hpp"
+#include "common/printable.hpp"
 
 namespace kingpin::host {
 namespace {

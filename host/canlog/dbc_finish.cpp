@@ -9,8 +9,8 @@
 #include "can/messages.hpp"
 #include "canlog/dbc_build.hpp"
 #include "canlog/digits.hpp"
-#include "canlog/printable.hpp"
 #include "canlog/signal_layout.hpp"
+#include "common/printable.hpp"
 
 namespace kingpin::host {
 namespace {

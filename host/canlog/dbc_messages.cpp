@@ -3,7 +3,7 @@
 
 #include "canlog/dbc_build.hpp"
 #include "canlog/digits.hpp"
-#include "canlog/printable.hpp"
+#include "common/printable.hpp"
 
 namespace kingpin::host {
 namespace {

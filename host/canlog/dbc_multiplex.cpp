@@ -9,8 +9,8 @@
 // message's name index and the tree is ordered in one pass, so a message's
 // multiplexing costs time linear in its signals, however long its chains.
 #include "canlog/dbc_build.hpp"
-#include "canlog/printable.hpp"
 #include "canlog/signal_steps.hpp"
+#include "common/printable.hpp"
 
 namespace kingpin::host {
 

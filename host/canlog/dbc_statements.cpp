@@ -1,6 +1,6 @@
 #include "canlog/dbc_statements.hpp"
 
-#include "canlog/printable.hpp"
+#include "common/printable.hpp"
 
 namespace kingpin::host {
 namespace {

@@ -7,9 +7,9 @@
 
 #include "canlog/csv_text.hpp"
 #include "canlog/physical_value.hpp"
-#include "canlog/printable.hpp"
 #include "canlog/signal_layout.hpp"
 #include "canlog/signal_steps.hpp"
+#include "common/printable.hpp"
 
 namespace kingpin::host {
 namespace {

@@ -3,8 +3,8 @@
 
 #include "canlog/log_formats.hpp"
 #include "canlog/log_text.hpp"
-#include "canlog/printable.hpp"
 #include "common/input_error.hpp"
+#include "common/printable.hpp"
 
 namespace kingpin::host {
 namespace {

@@ -15,6 +15,7 @@
 #include "common/format_fixed.hpp"
 #include "common/input_error.hpp"
 #include "common/input_file.hpp"
+#include "common/printable.hpp"
 #include "model/input_limits.hpp"
 #include "kinematics/make_linkage.hpp"
 #include "model/toml_fields.hpp"
@@ -91,8 +92,9 @@ class Reader {
       if (!known) {
         std::string list;
         for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        const std::string full = table_name.empty() ? std::string(key.str())
-                                                    : table_name + "." + std::string(key.str());
+        // The key as the file spells it may be megabytes long: cut.
+        const std::string full = table_name.empty() ? printable(key.str())
+                                                    : table_name + "." + printable(key.str());
         fail(line_of(node), full,
              "unknown key" + (table_name.empty() ? std::string(" (tables are ") : " (expected one of ") +
                  list + ")");

@@ -1,7 +1,10 @@
 // The geometry file's reading rules for the tables of other TOML files (the
 // vehicle file): the same checks and the same one-line errors,
 // "<path>:<line>: <prefix><key>: <problem>" (InputError), and a corner's
-// parts read from any table that holds them, re-framed by a PointMap.
+// parts read from any table that holds them, re-framed by a PointMap. A
+// problem that quotes the file's text quotes printable(text)
+// (common/printable.hpp): cut to 40 characters, so a 10 MB string makes a
+// short message.
 #pragma once
 
 #include <initializer_list>
@@ -9,6 +12,7 @@
 #include <string_view>
 #include <toml++/toml.h>
 
+#include "common/printable.hpp"
 #include "model/geometry_file.hpp"
 
 namespace kingpin::host {

@@ -1,9 +1,11 @@
 #include "model/toml_nesting.hpp"
 
-#include <algorithm>
+#include "common/printable.hpp"
 
 namespace kingpin::host {
 namespace {
+
+constexpr size_t kStartMax = 40;  // characters of a chain's start quoted
 
 bool is_word_char(char c) {
   switch (c) {
@@ -128,8 +130,11 @@ class Scanner {
     }
     after_dot_ = false;
     if (parts_ <= max_parts_) return false;
-    const std::string start(s_.substr(chain_begin_, std::min<size_t>(i_ - chain_begin_, 40)));
-    problem_ = TomlNesting{TomlNesting::Kind::key_parts, chain_line_, parts_, start + "..."};
+    // printable() cuts at 40 and adds "..."; a shorter start gets it too:
+    // the chain goes on.
+    const std::string_view chain = s_.substr(chain_begin_, i_ - chain_begin_);
+    const std::string start = printable(chain, kStartMax) + (chain.size() > kStartMax ? "" : "...");
+    problem_ = TomlNesting{TomlNesting::Kind::key_parts, chain_line_, parts_, start};
     // Count the whole chain for the message (it stays linear: one pass).
     for (;;) {
       while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t')) ++i_;

@@ -19,7 +19,7 @@ Mount read_mount(const TomlFields& f, const toml::table& t, const char* key, Mou
   const std::string v = f.text(*n, full);
   if (v == "inboard") return Mount::inboard;
   if (v == "outboard") return Mount::outboard;
-  f.fail(TomlFields::line_of(*n), full, "expected \"inboard\" or \"outboard\", got \"" + v + "\"");
+  f.fail(TomlFields::line_of(*n), full, "expected \"inboard\" or \"outboard\", got \"" + printable(v) + "\"");
 }
 
 double read_share(const TomlFields& f, const toml::table& t, const char* key) {

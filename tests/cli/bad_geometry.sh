@@ -103,4 +103,18 @@ case_ wheel_centre_low 's/^wheel_centre .*/wheel_centre = [-3.979755, 5, 0]/' \
   ':13: hardpoints.wheel_centre: must lie 10..100000 mm above the ground \(the default radius is its height / cos\(static_camber\)\)'
 expect 2 "^kingpin: $work/none.toml: cannot open geometry file" "missing file" -- \
   "$kingpin" sweep "$work/none.toml"
+# Issue 17, item 10: a key of 10 MB is quoted cut (40 characters and
+# "..."), so the error stays under 1 KB and still names the file, the line
+# and the key.
+big=$(head -c 10000000 /dev/zero | tr '\0' a)
+a40=$(printf 'a%.0s' $(seq 40))
+{ cat "$base"; printf '"%s" = 1\n' "$big"; } >"$work/huge_key.toml"
+expect_short 2 "^kingpin: $work/huge_key.toml:33: tables\.$a40\.\.\.: unknown key \(expected one of travel, rack\)$" \
+  "a 10 MB key in [tables]: cut" -- "$kingpin" sweep "$work/huge_key.toml" --steps 2
+{ printf '"%s" = "%s"\n' "$big" "$big"; cat "$base"; } >"$work/huge_top_key.toml"
+expect_short 2 "^kingpin: $work/huge_top_key.toml:1: $a40\.\.\.: unknown key \(tables are hardpoints, " \
+  "a 10 MB key at the top: cut" -- "$kingpin" sweep "$work/huge_top_key.toml" --steps 2
+{ printf '"x\\u0001%s" = 1\n' "$big"; cat "$base"; } >"$work/control_key.toml"
+expect_short 2 "^kingpin: $work/control_key.toml:1: x\\\\x01a{38}\.\.\.: unknown key" \
+  "a key with a control character: escaped and cut" -- "$kingpin" sweep "$work/control_key.toml" --steps 2
 summary

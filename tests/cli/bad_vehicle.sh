@@ -110,4 +110,23 @@ case_ syntax_error 's/^upper_front      = \[ 100.0.*/upper_front = [1, 2/' ':3[3
 expect 2 "^kingpin: $work/none.toml: cannot open vehicle file" "missing file" -- "$kingpin" vehicle "$work/none.toml" --roll=0:1
 expect 2 "^kingpin: $work/syntax_error.toml:3[34]: TOML syntax error" "kingpin corner: the same errors" -- \
   "$kingpin" corner "$work/syntax_error.toml" front
+# Issue 17, item 10: a string of 10 MB is quoted cut (40 characters and
+# "..."), so the error stays under 1 KB and still names the file, the line
+# and the key.
+big=$(head -c 10000000 /dev/zero | tr '\0' a)
+printf '%s\n' "$big" >"$work/big.txt"
+a40=$(printf 'a%.0s' $(seq 40))
+# with_big REGEX LINE: the base file with the lines matching REGEX replaced
+# by LINE, whose BIG is the 10 MB string (too long for a sed argument).
+with_big() { awk -v re="$1" -v line="$2" 'NR == FNR { big = $0; next }
+  $0 ~ re { l = line; sub(/BIG/, big, l); print l; next } { print }' "$work/big.txt" "$base"; }
+with_big '^up      = ' 'up = "BIG"' >"$work/huge_axis.toml"
+expect_short 2 "^kingpin: $work/huge_axis.toml:18: frame\.up: expected \"\+x\", \"-x\", \"\+y\", \"-y\", \"\+z\" or \"-z\", got \"$a40\.\.\.\"$" \
+  "a 10 MB frame.up: cut" -- "$kingpin" vehicle "$work/huge_axis.toml" --roll=0:1 --steps 1
+with_big '^front_brakes ' 'front_brakes = "BIG"' >"$work/huge_brakes.toml"
+expect_short 2 "^kingpin: $work/huge_brakes.toml:26: vehicle\.front_brakes: expected \"inboard\" or \"outboard\", got \"$a40\.\.\.\"$" \
+  "a 10 MB front_brakes: cut" -- "$kingpin" vehicle "$work/huge_brakes.toml" --roll=0:1 --steps 1
+{ sed '/^ground/q' "$base"; printf '"%s" = 0\n' "$big"; sed '1,/^ground/d' "$base"; } >"$work/huge_frame_key.toml"
+expect_short 2 "^kingpin: $work/huge_frame_key.toml:20: frame\.$a40\.\.\.: unknown key" \
+  "a 10 MB key in [frame]: cut" -- "$kingpin" vehicle "$work/huge_frame_key.toml" --roll=0:1 --steps 1
 summary

@@ -25,6 +25,27 @@ expect() {
   fi
 }
 
+# expect_short CODE REGEX NAME -- COMMAND...: as expect, and the standard
+# error under 1 KB (a huge value from the input is quoted cut, not whole).
+expect_short() {
+  local code=$1 regex=$2 name=$3
+  shift 4
+  local err status
+  err=$("$@" 2>&1 >/dev/null)
+  status=$?
+  if [ "${#err}" -ge 1024 ]; then
+    bad "$name" "stderr is ${#err} characters, expected under 1024" "stderr starts: ${err:0:300}"
+  elif [ "$status" -ne "$code" ]; then
+    bad "$name" "exit status $status, expected $code" "stderr: $err"
+  elif ! grep -Eq -- "$regex" <<<"$err"; then
+    bad "$name" "stderr does not match /$regex/" "stderr: $err"
+  elif [ "$(wc -l <<<"$err")" -ne 1 ]; then
+    bad "$name" "error is not one line" "stderr: $err"
+  else
+    ok "$name"
+  fi
+}
+
 # check NAME CONDITION-COMMAND...: ok when the command succeeds.
 check() {
   local name=$1

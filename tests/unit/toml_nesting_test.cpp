@@ -53,6 +53,18 @@ TEST(TomlNesting, CountsHeadersAndQuotedParts) {
   LONGS_EQUAL(5, q->count);
 }
 
+// The start is quoted as every reader quotes a file's text (printable()):
+// at most 40 characters, a byte outside printable ASCII as \xNN, so a cut
+// never splits a UTF-8 character nor lets a tab through.
+TEST(TomlNesting, QuotesTheStartPrintableAndCut) {
+  const auto u = scan(repeat("\"\xC3\xA9\t\"", 4, ".") + " = 1\n");
+  CHECK(u.has_value());
+  STRCMP_EQUAL("\"\\xC3\\xA9\\x09\".\"\\xC3\\xA9\\x09\".\"\\xC3\\xA9\\x09\".\"\\xC3\\xA9\\x09\"...", u->start.c_str());
+  const auto w = scan(repeat(std::string(100, 'w'), 4, ".") + " = 1\n");
+  CHECK(w.has_value());
+  STRCMP_EQUAL((std::string(40, 'w') + "...").c_str(), w->start.c_str());
+}
+
 TEST(TomlNesting, CountsKeysInsideInlineTables) {
   const auto n = scan("x = { y = 1, a.a.a.a = 2 }\n");
   CHECK(n.has_value());

@@ -1,6 +1,9 @@
 // Text from a file, fit for a one-line error message: at most `max`
 // characters, bytes outside printable ASCII as \xNN (a NUL or a newline
-// cannot cut or split the message), "..." when cut.
+// cannot cut or split the message), "..." when cut. Every reader that
+// echoes what a file says (the DBC and log readers, the geometry and
+// vehicle files' TOML) passes it through here, so a 10 MB value costs a
+// message of a few dozen characters, never 10 MB of standard error.
 #pragma once
 
 #include <string>
