@@ -44,8 +44,9 @@ bool parse_mux(std::string_view w, DbcSignal& s) {
 DbcNumber read_number(StatementCursor& c, const char* what, std::string& text, double& value) {
   const int line = c.line();
   text = std::string(c.word(what));
-  const std::optional<DbcNumber> n = parse_dbc_number(text);
-  if (!n) throw StatementError{line, std::string(what) + " '" + printable(text) + "' is not a decimal number"};
+  std::string why;
+  const std::optional<DbcNumber> n = parse_dbc_number(text, &why);
+  if (!n) throw StatementError{line, std::string(what) + " '" + printable(text) + "' " + why};
   value = std::strtod(text.c_str(), nullptr);
   return *n;
 }

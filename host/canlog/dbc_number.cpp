@@ -1,5 +1,7 @@
 #include "canlog/dbc_number.hpp"
 
+#include <utility>
+
 namespace kingpin::host {
 namespace {
 
@@ -13,7 +15,12 @@ mpz_class pow10(int n) {
 
 }  // namespace
 
-std::optional<DbcNumber> parse_dbc_number(std::string_view s) {
+std::optional<DbcNumber> parse_dbc_number(std::string_view s, std::string* why) {
+  const auto refuse = [why](std::string reason) -> std::optional<DbcNumber> {
+    if (why != nullptr) *why = std::move(reason);
+    return std::nullopt;
+  };
+  const auto not_a_number = [&refuse] { return refuse("is not a decimal number"); };
   size_t i = 0;
   bool negative = false;
   if (i < s.size() && (s[i] == '+' || s[i] == '-')) negative = s[i++] == '-';
@@ -27,25 +34,32 @@ std::optional<DbcNumber> parse_dbc_number(std::string_view s) {
       ++frac;
     }
   }
-  if (digits.empty()) return std::nullopt;
+  if (digits.empty()) return not_a_number();
   long exponent = 0;
   if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
     ++i;
     bool exp_negative = false;
     if (i < s.size() && (s[i] == '+' || s[i] == '-')) exp_negative = s[i++] == '-';
-    if (i >= s.size() || !is_digit(s[i])) return std::nullopt;
+    if (i >= s.size() || !is_digit(s[i])) return not_a_number();
+    bool too_large = false;  // read on: "1e99999x" is no number at all
     while (i < s.size() && is_digit(s[i])) {
-      exponent = exponent * 10 + (s[i++] - '0');
-      if (exponent > kMaxDbcScale) return std::nullopt;
+      if (!too_large) exponent = exponent * 10 + (s[i] - '0');
+      too_large = too_large || exponent > kMaxDbcScale;
+      ++i;
     }
+    if (i != s.size()) return not_a_number();
+    if (too_large)
+      return refuse("has an exponent beyond -" + std::to_string(kMaxDbcScale) + ".." + std::to_string(kMaxDbcScale));
     if (exp_negative) exponent = -exponent;
   }
-  if (i != s.size()) return std::nullopt;
+  if (i != s.size()) return not_a_number();
+  long scale = frac - exponent;
+  if (scale > kMaxDbcScale)
+    return refuse("needs " + std::to_string(scale) + " decimals; a DBC number may have at most " +
+                  std::to_string(kMaxDbcScale));
   const size_t first = digits.find_first_not_of('0');
   DbcNumber n;
   n.mantissa = first == std::string::npos ? mpz_class(0) : mpz_class(digits.substr(first), 10);
-  long scale = frac - exponent;
-  if (scale > kMaxDbcScale) return std::nullopt;
   if (scale < 0) {  // 1e3: fold the exponent into the mantissa
     n.mantissa *= pow10(static_cast<int>(-scale));
     scale = 0;
@@ -59,7 +73,7 @@ std::optional<mpz_class> parse_dbc_integer(std::string_view s) {
   size_t i = 0;
   bool negative = false;
   if (i < s.size() && (s[i] == '+' || s[i] == '-')) negative = s[i++] == '-';
-  if (i == s.size() || s.size() - i > 40) return std::nullopt;
+  if (i == s.size() || s.size() - i > kMaxDbcIntegerDigits) return std::nullopt;
   for (size_t k = i; k < s.size(); ++k)
     if (!is_digit(s[k])) return std::nullopt;
   mpz_class v(std::string(s.substr(i)), 10);

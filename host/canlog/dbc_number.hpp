@@ -24,11 +24,18 @@ struct DbcNumber {
 constexpr int kMaxDbcScale = 1000;
 
 // "12.34", "-0.002", "+5", ".5", "5.", "1E-005", "2.5e+2"; nullopt for
-// anything else (hex, inf, nan, spaces) or an exponent beyond +-1000.
-// Trailing zeros are kept: "0.10" has scale 2.
-std::optional<DbcNumber> parse_dbc_number(std::string_view text);
+// anything else (hex, inf, nan, spaces), an exponent beyond +-1000, or a
+// number that needs more than kMaxDbcScale decimals (0.000...1 with 1001
+// digits after the point, 1.5e-1000). Trailing zeros are kept: "0.10" has
+// scale 2. When it refuses, `why` (if given) says which, as the end of a
+// message "factor '1e-5000' <why>": "is not a decimal number", "has an
+// exponent beyond -1000..1000", "needs 1001 decimals; a DBC number may have
+// at most 1000".
+std::optional<DbcNumber> parse_dbc_number(std::string_view text, std::string* why = nullptr);
 
-// An integer ("-32768", "18446744073709551615"); nullopt otherwise.
+// An integer of up to kMaxDbcIntegerDigits digits ("-32768",
+// "18446744073709551615"); nullopt otherwise.
+constexpr size_t kMaxDbcIntegerDigits = 40;
 std::optional<mpz_class> parse_dbc_integer(std::string_view text);
 
 // The number at `scale` decimals (scale >= n.scale): its mantissa times

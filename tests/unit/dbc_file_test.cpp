@@ -421,3 +421,47 @@ TEST(DbcFile, ANodeListMayRunOverSeveralLines) {
   LONGS_EQUAL(1, dbc.warnings.size());
   STRCMP_EQUAL("t.dbc:3: 'FOO_' is no DBC statement; the line is skipped", dbc.warnings[0].c_str());
 }
+
+// Issue 17, item 10: what a warning says is what the reader checked. The
+// limit a number broke is named (not "is not a decimal number" for one that
+// is), a range is the one accepted, the same in every message, and a value
+// inside it (leading zeros, a 64-bit signal of a CAN FD message) is read.
+namespace {
+
+// The one warning of a file of kHead, then `lines`; "" when there is none.
+std::string only_warning(const std::string& lines) {
+  const DbcFile dbc = parse_dbc(kHead + lines, "t.dbc");
+  if (dbc.warnings.size() > 1) return "more than one warning: " + dbc.warnings[0] + " | " + dbc.warnings[1];
+  return dbc.warnings.empty() ? "" : dbc.warnings[0];
+}
+
+std::string signal_with_factor(const std::string& factor) {
+  return " SG_ S : 0|8@1+ (" + factor + ",0) [0|1] \"\" A\n";
+}
+
+}  // namespace
+
+TEST(DbcFile, ANumberRefusedForItsSizeSaysWhichLimitItBroke) {
+  // 1000 decimals are read; 1001 are one too many, and that is what is said.
+  const std::string d1000 = "0." + std::string(999, '0') + "1";
+  const std::string d1001 = "0." + std::string(1000, '0') + "1";
+  STRCMP_EQUAL("", only_warning(signal_with_factor(d1000)).c_str());
+  std::string w = only_warning(signal_with_factor(d1001));
+  CHECK_TEXT(contains(w, "t.dbc:4: message M (0x064): signal S: cannot read it (factor '0.000"), w.c_str());
+  CHECK_TEXT(contains(w, "...' needs 1001 decimals; a DBC number may have at most 1000)"), w.c_str());
+  CHECK_TEXT(!contains(w, "not a decimal number"), w.c_str());
+  CHECK_TEXT(w.size() < 300, w.c_str());  // the 1003 characters are cut
+  // Decimals an exponent asks for count alike: 1.5e-1000 is 15 x 10^-1001.
+  w = only_warning(" SG_ S : 0|8@1+ (1,1.5e-1000) [0|1] \"\" A\n");
+  CHECK_TEXT(contains(w, "offset '1.5e-1000' needs 1001 decimals; a DBC number may have at most 1000"), w.c_str());
+  // An exponent past 1000 either way.
+  w = only_warning(signal_with_factor("1e-1001"));
+  CHECK_TEXT(contains(w, "factor '1e-1001' has an exponent beyond -1000..1000"), w.c_str());
+  w = only_warning(" SG_ S : 0|8@1+ (1,0) [0|1E99999] \"\" A\n");
+  CHECK_TEXT(contains(w, "maximum '1E99999' has an exponent beyond -1000..1000"), w.c_str());
+  // What is no number still says so, exponent or not.
+  w = only_warning(signal_with_factor("1e99999x"));
+  CHECK_TEXT(contains(w, "factor '1e99999x' is not a decimal number"), w.c_str());
+  w = only_warning(signal_with_factor("0x10"));
+  CHECK_TEXT(contains(w, "factor '0x10' is not a decimal number"), w.c_str());
+}
