@@ -7,6 +7,7 @@
 
 #include "canlog/dbc_build.hpp"
 #include "canlog/digits.hpp"
+#include "common/printable.hpp"
 
 namespace kingpin::host {
 namespace {
@@ -31,7 +32,7 @@ void read_attribute_definition(DbcBuild& b, const DbcStatement& s) {
   if (c.next_is_word()) {
     const std::string_view object = c.word("the object kind");
     if (object != "BU_" && object != "BO_" && object != "SG_" && object != "EV_")
-      c.fail("object kind '" + std::string(object) + "': expected BU_, BO_, SG_ or EV_");
+      c.fail("object kind '" + printable(object) + "': expected BU_, BO_, SG_ or EV_");
     message = object == "BO_";
   }
   const std::string name = c.string("the attribute name");

@@ -61,6 +61,17 @@ DbcMessage* named_message(DbcBuild& b, const DbcStatement& s) {
   return b.message(static_cast<uint32_t>(std::stoull(std::string(t->text))));
 }
 
+// The last line a statement's tokens cover (a string's own line breaks
+// included).
+int last_line(const DbcStatement& s) {
+  if (s.end == s.begin) return s.line;
+  const DbcToken& t = *(s.end - 1);
+  int line = t.line;
+  if (t.kind == TokenKind::string)
+    for (const char c : t.text) line += c == '\n' ? 1 : 0;
+  return line;
+}
+
 }  // namespace
 
 DbcMessage* DbcBuild::message(uint32_t raw_id) {
@@ -128,8 +139,13 @@ DbcFile parse_dbc(const std::string& text, const std::string& name) {
       b.skip_signals = false;
     }
     if (!s.known) {
-      if (++unknown <= kUnknownWarnings)
-        b.warn(s.line, "'" + printable(s.keyword) + "' is no DBC statement; the line is skipped");
+      if (++unknown <= kUnknownWarnings) {
+        const int last = last_line(s);
+        b.warn(s.line, "'" + printable(s.keyword) + "' is no DBC statement; " +
+                           (last == s.line ? std::string("the line is skipped")
+                                           : "lines " + std::to_string(s.line) + ".." + std::to_string(last) +
+                                                 " are skipped, up to the next DBC statement"));
+      }
       continue;
     }
     if (!s.terminated) b.warn(s.line, std::string(s.keyword) + " without its closing ';'");

@@ -100,7 +100,8 @@ void apply_attributes(DbcBuild& b) {
       if (m.e2e && !kingpin_e2e_layout(b, m)) {
         m.e2e = false;
         b.warn(m.line, "message " + printable(m.name) + " is marked " + kE2eAttribute +
-                           " but has no Counter at 48|4 and CRC at 56|8 (Intel, unsigned) in 8 bytes: "
+                           " but has no Counter at 48|4 and CRC at 56|8 (Intel, unsigned integers, not "
+                           "multiplexed) in 8 bytes: "
                            "its E2E checks are off");
       }
     } else {

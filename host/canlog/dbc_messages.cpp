@@ -15,29 +15,44 @@ constexpr uint32_t kIndependentSignals = 0xC0000000u;
 constexpr uint32_t kIndependentSignalsPlain = 0x40000000u;
 constexpr int kMaxBytes = 64;  // CAN FD
 
-// A small unsigned decimal (start bit, length, DLC), at most `max`.
-int read_small(StatementCursor& c, const char* what, int max) {
-  const int line = c.line();
-  const std::string_view w = c.word(what);
-  if (!all_digits(w) || w.size() > 4 || std::atoi(std::string(w).c_str()) > max)
-    throw StatementError{line, std::string(what) + " '" + printable(w) + "' (0.." + std::to_string(max) + ")"};
-  return std::atoi(std::string(w).c_str());
+// The digits of a decimal without its leading zeros ("0008" -> "8", "000"
+// -> "0"); empty when `w` is not all digits.
+std::string_view significant(std::string_view w) {
+  if (!all_digits(w)) return {};
+  while (w.size() > 1 && w[0] == '0') w.remove_prefix(1);
+  return w;
 }
 
-// "M", "m3", "m3M"; false for anything else.
-bool parse_mux(std::string_view w, DbcSignal& s) {
+// A small unsigned decimal (start bit, length) within min..max, leading
+// zeros allowed; or throws "WHAT 'W': expected MIN..MAX UNIT".
+int read_small(StatementCursor& c, const char* what, int min, int max, const char* unit) {
+  const int line = c.line();
+  const std::string_view w = c.word(what);
+  const std::string_view d = significant(w);
+  const int v = d.empty() || d.size() > 9 ? -1 : std::atoi(std::string(d).c_str());
+  if (v < min || v > max)
+    throw StatementError{line, std::string(what) + " '" + printable(w) + "': expected " + std::to_string(min) +
+                                   ".." + std::to_string(max) + " " + unit};
+  return v;
+}
+
+// "M", "m3", "m3M"; false for a word of another form; throws for mN whose
+// N is too long for the 64-bit values it is compared with.
+bool parse_mux(std::string_view w, DbcSignal& s, int line) {
   if (w == "M") {
     s.is_multiplexor = true;
     return true;
   }
   if (w.size() < 2 || w[0] != 'm') return false;
   std::string_view digits = w.substr(1);
-  if (digits.back() == 'M') {
-    s.is_multiplexor = true;
-    digits.remove_suffix(1);
-  }
-  if (!all_digits(digits) || digits.size() > 19) return false;
-  s.mux_value = std::strtoull(std::string(digits).c_str(), nullptr, 10);
+  const bool multiplexor = digits.back() == 'M';
+  if (multiplexor) digits.remove_suffix(1);
+  const std::string_view d = significant(digits);
+  if (d.empty()) return false;
+  if (d.size() > 19)
+    throw StatementError{line, "multiplexer indicator '" + printable(w) + "': a value of more than 19 digits"};
+  s.is_multiplexor = multiplexor;
+  s.mux_value = std::strtoull(std::string(d).c_str(), nullptr, 10);
   return true;
 }
 
@@ -64,9 +79,10 @@ bool is_dbc_identifier(std::string_view name) {
 uint32_t read_raw_id(StatementCursor& c) {
   const int line = c.line();
   const std::string_view w = c.word("a message ID");
-  if (!all_digits(w) || w.size() > 10 || std::strtoull(std::string(w).c_str(), nullptr, 10) > 0xFFFFFFFFull)
+  const std::string_view d = significant(w);
+  if (d.empty() || d.size() > 10 || std::strtoull(std::string(d).c_str(), nullptr, 10) > 0xFFFFFFFFull)
     throw StatementError{line, "message ID '" + printable(w) + "' is not a 32-bit decimal number"};
-  return static_cast<uint32_t>(std::strtoull(std::string(w).c_str(), nullptr, 10));
+  return static_cast<uint32_t>(std::strtoull(std::string(d).c_str(), nullptr, 10));
 }
 
 void read_message(DbcBuild& b, const DbcStatement& s) {
@@ -75,11 +91,19 @@ void read_message(DbcBuild& b, const DbcStatement& s) {
   StatementCursor c(s);
   uint32_t raw_id = 0;
   DbcMessage m;
+  std::string_view length;  // its significant digits
   try {
     raw_id = read_raw_id(c);
     m.name = std::string(c.word("the message name"));
     c.punct(':', "after the message name");
-    m.dlc = read_small(c, "message length", 9999);
+    const int line = c.line();
+    const std::string_view w = c.word("the message length");
+    length = significant(w);
+    if (length.empty())
+      throw StatementError{line, "message length '" + printable(w) + "' is not a number of bytes (0..64)"};
+    // More than 64 is kept, to be listed but not decoded; its value only
+    // needs to stay above 64.
+    m.dlc = length.size() > 3 ? kMaxBytes + 1 : std::atoi(std::string(length).c_str());
   } catch (const StatementError& e) {
     b.skip_signals = true;  // its signals cannot be placed: skip them
     b.warn(e.line, "cannot read the message (" + e.what + "); it and its signals are skipped");
@@ -100,8 +124,14 @@ void read_message(DbcBuild& b, const DbcStatement& s) {
   DbcMessage& added = b.dbc.messages.back();
   if (!is_dbc_identifier(added.name)) b.problem(added, s.line, std::string("its name is ") + kIdentifierRule);
   if (!valid_id)
-    b.problem(added, s.line, "identifier " + std::to_string(raw_id) + " is not an 11-bit or 29-bit CAN ID");
-  if (added.dlc > kMaxBytes) b.problem(added, s.line, std::to_string(added.dlc) + " bytes, more than CAN FD's 64");
+    b.problem(added, s.line,
+              "identifier " + std::to_string(raw_id) +
+                  (m.extended ? " has bit 31 set (an extended ID) but " + std::to_string(m.id) +
+                                    " does not fit in 29 bits"
+                              : " is a standard ID (bit 31 clear) above 2047, the largest of 11 bits; an "
+                                "extended ID is written with bit 31 set, 2147483648 + ID"));
+  if (added.dlc > kMaxBytes)
+    b.problem(added, s.line, printable(length, 20) + " bytes, more than CAN FD's 64");
   const auto same_id = b.by_raw_id.find(raw_id);
   if (same_id != b.by_raw_id.end()) {
     DbcMessage& first = b.dbc.messages[same_id->second];
@@ -133,13 +163,17 @@ void read_signal(DbcBuild& b, const DbcStatement& s) {
   double unused = 0;
   try {
     sig.name = std::string(c.word("the signal name"));
-    if (c.next_is_word() && !parse_mux(c.word("a multiplexer indicator"), sig))
-      throw StatementError{s.line, "multiplexer indicator: expected M, mN or mNM"};
+    if (c.next_is_word()) {
+      const std::string_view w = c.word("a multiplexer indicator");
+      if (!parse_mux(w, sig, s.line))
+        throw StatementError{s.line, "multiplexer indicator '" + printable(w) + "': expected M, mN or mNM"};
+    }
     c.punct(':', "after the signal name");
-    sig.start = read_small(c, "start bit", kMaxBytes * 8 - 1);
+    // Bits of the largest message, CAN FD's 64 bytes; a raw value of at
+    // most 64 bits, in a classic or a CAN FD message alike.
+    sig.start = read_small(c, "start bit", 0, kMaxBytes * 8 - 1, "(the bits of CAN FD's 64 bytes)");
     c.punct('|', "between start bit and length");
-    sig.length = read_small(c, "length", 64);
-    if (sig.length < 1) throw StatementError{s.line, "length 0 (1..64)"};
+    sig.length = read_small(c, "length", 1, 64, "bits");
     c.punct('@', "before the byte order");
     // "1+" is one word; "1 +" two.
     std::string order(c.word("the byte order and sign, e.g. 1+"));

@@ -268,4 +268,20 @@ printf 'BU_: A\nBO_ 1 Cut_Message: 1 A\n SG_ Cut_Signal : 0|8@1+ (1,0) [0|0] "" 
 "$kingpin" decode --dbc "$work/long.dbc" "$work/range.log" >"$work/long.csv" 2>/dev/null
 check "long names: header and message column" \
   test "$(head -n 2 "$work/long.csv" | cut -d, -f4,9 | tr '\n' ' ')" = "message,Cut_Signal_Whose_Name_Is_Longer_Than_32 Cut_Message_Whose_Name_Is_Longer_Than_32,246 "
+
+# --- issue 17, item 10: messages that say what is really wrong ------------------
+# DBC: a factor of 1001 decimals and lengths 0 and 65 are per-message
+# warnings (exit 0, the rest decoded) that say which limit they broke.
+{ printf 'BU_: A\nBO_ 1 F: 1 A\n SG_ S : 0|8@1+ (0.'; head -c 1000 /dev/zero | tr '\0' 0; printf '1,0) [0|1] "" A\n'
+  printf 'BO_ 2 L: 1 A\n SG_ S : 0|0@1+ (1,0) [0|1] "" A\nBO_ 3 N: 1 A\n SG_ S : 0|65@1+ (1,0) [0|1] "" A\n'
+  printf 'BO_ 4 Good: 1 A\n SG_ G : 0|8@1+ (1,0) [0|0] "" A\n'; } >"$work/limits.dbc"
+printf '(1.0) c 001#01\n(1.0) c 004#06\n' >"$work/limits.log"
+"$kingpin" decode --dbc "$work/limits.dbc" "$work/limits.log" >"$work/limits.csv" 2>"$work/limits.err"
+check "DBC limits: exit 0, the good message decoded" \
+  test $? -eq 0 -a "$(sed -n 3p "$work/limits.csv" | cut -d, -f4,9-)" = "Good,6"
+check "DBC limits: 1001 decimals named as such" \
+  grep -q "limits.dbc:3: message F (0x001): signal S: cannot read it (factor '0\.0\{38\}\.\.\.' needs 1001 decimals; a DBC number may have at most 1000)" "$work/limits.err"
+check "DBC limits: length 0 and 65, one range" \
+  test "$(grep -c "cannot read it (length '\(0\|65\)': expected 1\.\.64 bits)" "$work/limits.err")" -eq 2
+check "DBC limits: warnings stay short" test "$(wc -c <"$work/limits.err")" -lt 1024
 summary

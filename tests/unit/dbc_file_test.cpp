@@ -151,7 +151,7 @@ TEST(DbcFile, WarnsOncePerMessageAndDecodesTheRest) {
       {" SG_ S : 0|8@1+ (x,0) [0|1] \"\" A\n", "t.dbc:4: message M (0x064): signal S: cannot read it (factor 'x' is not a decimal number)"},
       {" SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ S : 8|8@1+ (1,0) [0|1] \"\" A\n", "t.dbc:5: message M (0x064): signal S is defined twice"},
       {" SG_ S : 0|8@1 (1,0) [0|1] \"\" A\n", "t.dbc:4: message M (0x064): signal S: cannot read it (byte order and sign '1': expected 1+, 1-, 0+ or 0-)"},
-      {" SG_ S : 0|65@1+ (1,0) [0|1] \"\" A\n", "t.dbc:4: message M (0x064): signal S: cannot read it (length '65' (0..64))"},
+      {" SG_ S : 0|65@1+ (1,0) [0|1] \"\" A\n", "t.dbc:4: message M (0x064): signal S: cannot read it (length '65': expected 1..64 bits)"},
       {" SG_ S : 0|16@1+ (1,0) [0|1] \"\" A\nSIG_VALTYPE_ 100 S : 1;\n", "t.dbc:5: message M (0x064): signal S is a float (SIG_VALTYPE_ 1) of 16 bits, not 32"},
       {" SG_ S M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ T M : 8|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1 : 16|8@1+ (1,0) [0|1] \"\" A\n", "several multiplexors (M)"},
       {" SG_ S M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1 : 16|8@1+ (1,0) [0|1] \"\" A\nSG_MUL_VAL_ 100 U T 1-1;\n", "t.dbc:6: message M (0x064): SG_MUL_VAL_: T is not a multiplexor"},
@@ -178,7 +178,7 @@ TEST(DbcFile, WarnsOncePerMessageAndDecodesTheRest) {
   // Messages beyond CAN: an ID over 11 bits without the extended flag, more than 64 bytes.
   DbcFile dbc = parse_dbc("BO_ 2048 M: 8 A\nBO_ 100 N: 65 A\n", "t.dbc");
   LONGS_EQUAL(2, dbc.warnings.size());
-  CHECK(contains(dbc.warnings[0], "t.dbc:1: message M (0x800): identifier 2048 is not an 11-bit or 29-bit CAN ID"));
+  CHECK(contains(dbc.warnings[0], "t.dbc:1: message M (0x800): identifier 2048 is a standard ID (bit 31 clear) above 2047"));
   CHECK(contains(dbc.warnings[1], "t.dbc:2: message N (0x064): 65 bytes, more than CAN FD's 64"));
   // A BO_ it cannot read is skipped with its signals; an SG_ outside a BO_ too.
   dbc = parse_dbc("BO_ 100 M 8 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\nBU_: A\n SG_ T : 0|8@1+ (1,0) [0|1] \"\" A\n", "t.dbc");
@@ -420,6 +420,12 @@ TEST(DbcFile, ANodeListMayRunOverSeveralLines) {
   dbc = parse_dbc("BU_: A\nB\nFOO_ \"x\";\nBO_ 100 M: 8 A\n", "t.dbc");
   LONGS_EQUAL(1, dbc.warnings.size());
   STRCMP_EQUAL("t.dbc:3: 'FOO_' is no DBC statement; the line is skipped", dbc.warnings[0].c_str());
+  // Issue 17, item 10: what follows it up to the next statement is skipped
+  // too, and the warning says so.
+  dbc = parse_dbc("BU_: A\nFOO_ \"x\n\ny\" 1,\n 2, 3\n\nBO_ 100 M: 8 A\n", "t.dbc");
+  LONGS_EQUAL(1, dbc.warnings.size());
+  STRCMP_EQUAL("t.dbc:2: 'FOO_' is no DBC statement; lines 2..5 are skipped, up to the next DBC statement",
+               dbc.warnings[0].c_str());
 }
 
 // Issue 17, item 10: what a warning says is what the reader checked. The
@@ -464,4 +470,72 @@ TEST(DbcFile, ANumberRefusedForItsSizeSaysWhichLimitItBroke) {
   CHECK_TEXT(contains(w, "factor '1e99999x' is not a decimal number"), w.c_str());
   w = only_warning(signal_with_factor("0x10"));
   CHECK_TEXT(contains(w, "factor '0x10' is not a decimal number"), w.c_str());
+}
+
+TEST(DbcFile, ASignalsLengthAndStartBitStateTheRangeTheyAccept) {
+  // Lengths 0 and 65: one range, the one read, in both.
+  std::string w = only_warning(" SG_ S : 0|0@1+ (1,0) [0|1] \"\" A\n");
+  CHECK_TEXT(contains(w, "signal S: cannot read it (length '0': expected 1..64 bits)"), w.c_str());
+  w = only_warning(" SG_ S : 0|65@1+ (1,0) [0|1] \"\" A\n");
+  CHECK_TEXT(contains(w, "signal S: cannot read it (length '65': expected 1..64 bits)"), w.c_str());
+  // 1 and 64 are read, so is 64 with leading zeros.
+  for (const char* length : {"1", "64", "0064"})
+    STRCMP_EQUAL("", only_warning(std::string(" SG_ S : 0|") + length + "@1+ (1,0) [0|1] \"\" A\n").c_str());
+  // A CAN FD message of 64 bytes: start bits 0..511, and still 64 bits at most.
+  const std::string fd = "BU_: A\nBO_ 100 F: 64 A\n";
+  DbcFile dbc = parse_dbc(fd + " SG_ Last : 511|1@1+ (1,0) [0|1] \"\" A\n SG_ Wide : 448|64@1+ (1,0) [0|1] \"\" A\n"
+                               " SG_ Lead : 00005|8@1+ (1,0) [0|1] \"\" A\n",
+                          "t.dbc");
+  LONGS_EQUAL(0, dbc.warnings.size());
+  CHECK(dbc.find("F")->decoded());
+  LONGS_EQUAL(5, dbc.find("F")->find("Lead")->start);
+  dbc = parse_dbc(fd + " SG_ S : 512|1@1+ (1,0) [0|1] \"\" A\n", "t.dbc");
+  CHECK_TEXT(contains(dbc.warnings.at(0), "signal S: cannot read it (start bit '512': expected 0..511"), dbc.warnings[0].c_str());
+  dbc = parse_dbc(fd + " SG_ S : 0|65@1+ (1,0) [0|1] \"\" A\n", "t.dbc");
+  CHECK_TEXT(contains(dbc.warnings.at(0), "(length '65': expected 1..64 bits)"), dbc.warnings[0].c_str());
+}
+
+TEST(DbcFile, AMessagesLengthAndIdentifierSayWhatIsWrong) {
+  // More than 64 bytes, however many: listed, not decoded, the same warning.
+  DbcFile dbc = parse_dbc("BO_ 100 M: 10000 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\nBO_ 101 N: 0065 A\n", "t.dbc");
+  LONGS_EQUAL(2, dbc.warnings.size());
+  CHECK_TEXT(contains(dbc.warnings[0], "t.dbc:1: message M (0x064): 10000 bytes, more than CAN FD's 64"), dbc.warnings[0].c_str());
+  CHECK_TEXT(contains(dbc.warnings[1], "t.dbc:3: message N (0x065): 65 bytes, more than CAN FD's 64"), dbc.warnings[1].c_str());
+  dbc = parse_dbc("BO_ 100 M: x8 A\n", "t.dbc");
+  CHECK_TEXT(contains(dbc.warnings.at(0), "t.dbc:1: cannot read the message (message length 'x8' is not a number of bytes (0..64))"),
+             dbc.warnings[0].c_str());
+  // An ID with leading zeros is the ID.
+  dbc = parse_dbc("BO_ 00000000100 M: 8 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n", "t.dbc");
+  LONGS_EQUAL(0, dbc.warnings.size());
+  CHECK(dbc.find(100, false) != nullptr);
+  // 2048 is a 29-bit ID; what is wrong is the flag that says so.
+  dbc = parse_dbc("BO_ 2048 M: 8 A\nBO_ 3758096384 N: 8 A\n", "t.dbc");
+  LONGS_EQUAL(2, dbc.warnings.size());
+  CHECK_TEXT(contains(dbc.warnings[0], "identifier 2048 is a standard ID (bit 31 clear) above 2047, the largest of 11 bits; "
+                                       "an extended ID is written with bit 31 set, 2147483648 + ID"),
+             dbc.warnings[0].c_str());
+  CHECK_TEXT(contains(dbc.warnings[1], "identifier 3758096384 has bit 31 set (an extended ID) but 1610612736 does not fit in 29 bits"),
+             dbc.warnings[1].c_str());
+}
+
+TEST(DbcFile, ValueTablesAndMultiplexingSayWhichRuleABadValueBreaks) {
+  // VAL_: a 41-digit integer is an integer, too long for the reader.
+  std::string w = only_warning(" SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\nVAL_ 100 S " + std::string(41, '9') + " \"x\";\n");
+  CHECK_TEXT(contains(w, "' of signal S is not an integer of up to 40 digits"), w.c_str());
+  // mN: a value of 20 digits.
+  w = only_warning(" SG_ S m" + std::string(20, '1') + " : 0|8@1+ (1,0) [0|1] \"\" A\n");
+  CHECK_TEXT(contains(w, "cannot read it (multiplexer indicator 'm1111"), w.c_str());
+  CHECK_TEXT(contains(w, "': a value of more than 19 digits)"), w.c_str());
+  w = only_warning(" SG_ S q : 0|8@1+ (1,0) [0|1] \"\" A\n");
+  CHECK_TEXT(contains(w, "cannot read it (multiplexer indicator 'q': expected M, mN or mNM)"), w.c_str());
+  // SG_MUL_VAL_: a range upside down is of the form LOW-HIGH; that it is
+  // upside down is what is wrong.
+  const std::string mux = " SG_ S M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1 : 8|8@1+ (1,0) [0|1] \"\" A\n";
+  DbcFile dbc = parse_dbc(kHead + mux + "SG_MUL_VAL_ 100 U S 5-3;\n", "t.dbc");
+  CHECK_TEXT(contains(dbc.warnings.at(0), "value range '5-3': LOW is above HIGH"), dbc.warnings[0].c_str());
+  dbc = parse_dbc(kHead + mux + "SG_MUL_VAL_ 100 U S 1-" + std::string(20, '1') + ";\n", "t.dbc");
+  CHECK_TEXT(contains(dbc.warnings.at(0), "': a value of more than 19 digits"), dbc.warnings[0].c_str());
+  dbc = parse_dbc(kHead + mux + "SG_MUL_VAL_ 100 U S 001-0001;\n", "t.dbc");  // leading zeros: 1-1
+  LONGS_EQUAL(0, dbc.warnings.size());
+  CHECK(dbc.find("M")->decoded());
 }
