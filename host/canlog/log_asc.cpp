@@ -11,7 +11,10 @@
 //      0.400000 1  ErrorFrame
 //   End TriggerBlock
 // Other events (statistics, chip status, system variables, ...) are
-// skipped and counted.
+// skipped and counted. The header's date is not read: every time kingpin
+// gives is an event's seconds as written (or summed, when relative), never
+// the date plus them, so a date that cannot be (Feb 30) changes no time
+// and is left alone, as the other header lines are.
 #include <string>
 
 #include "canlog/log_formats.hpp"
@@ -76,7 +79,8 @@ void parse_classic(const std::string_view* f, size_t n, AscState& st, LogFrame& 
     out.kind = FrameKind::remote;
     if (n > 5) {
       const int dlc = hex_value(f[5][0]);
-      if (f[5].size() != 1 || dlc < 0) throw InputError("remote frame DLC '" + printable(f[5]) + "'");
+      if (f[5].size() != 1 || dlc < 0)
+        throw InputError("remote frame DLC '" + printable(f[5]) + "': expected one hex digit");
       out.frame.dlc = static_cast<uint8_t>(dlc > 8 ? 8 : dlc);
     }
     return;
@@ -109,7 +113,8 @@ void parse_fd(const std::string_view* f, size_t n, AscState& st, LogFrame& out) 
   const int dlc = f[i + 2].size() == 1 ? hex_value(f[i + 2][0]) : -1;
   uint32_t length = 0;
   if (dlc < 0 || !all_digits(f[i + 3]) || f[i + 3].size() > 2 || !parse_number(f[i + 3], true, length))
-    throw InputError("CANFD: DLC '" + printable(f[i + 2]) + "' and length '" + printable(f[i + 3]) + "'");
+    throw InputError("CANFD: DLC '" + printable(f[i + 2]) + "' and length '" + printable(f[i + 3]) +
+                     "': expected one hex digit and a byte count of 1 or 2 decimal digits");
   i += 4;
   if (n < i + length) throw InputError("CANFD: expected " + std::to_string(length) + " data bytes");
   // The flags after the data say CAN FD (0x1000) or classic; without them, FD.
@@ -130,7 +135,9 @@ void parse_fd(const std::string_view* f, size_t n, AscState& st, LogFrame& out) 
     out.frame.dlc = static_cast<uint8_t>(dlc > 8 ? 8 : dlc);
     return;
   }
-  if (length > 8) throw InputError("CANFD line of a classic frame with " + std::to_string(length) + " bytes");
+  if (length > 8)
+    throw InputError("CANFD line of a classic frame (its flags lack 0x1000) with " + std::to_string(length) +
+                     " bytes: a classic frame holds 0..8");
   for (uint32_t b = 0; b < length; ++b) out.frame.data[b] = parse_byte(f[i + b], st);
   out.frame.dlc = static_cast<uint8_t>(length);
 }

@@ -101,8 +101,11 @@ bool parse_candump_log_line(std::string_view line, LogFrame& out) {
   out.timestamp.assign(text.data(), text.size());
   if (n < 3)
     throw InputError("expected '(TIMESTAMP) INTERFACE ID#DATA' (candump -l/-L format), got '" + printable(line, 80) + "'");
-  if (n > 4 || (n == 4 && f[3] != "R" && f[3] != "T"))
-    throw InputError("unexpected text after the frame: '" + printable(f[3]) + "'");
+  if (n > 4 || (n == 4 && f[3] != "R" && f[3] != "T")) {
+    // The first field that may not be there: a direction (R, T) may.
+    const std::string_view extra = n > 4 && (f[3] == "R" || f[3] == "T") ? f[4] : f[3];
+    throw InputError("unexpected text after the frame: '" + printable(extra) + "'");
+  }
   if (f[1].size() > 15) throw InputError("interface name '" + printable(f[1]) + "' is longer than 15 characters");
   out.iface.assign(f[1].data(), f[1].size());
   parse_frame(f[2], out);

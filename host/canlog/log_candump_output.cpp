@@ -37,9 +37,12 @@ bool parse_candump_output_line(std::string_view line, CandumpOutputState& state,
     const size_t close = line.find(')');
     if (close == std::string_view::npos) throw InputError("timestamp without its ')'" + std::string(kShape));
     const std::string_view text = line.substr(1, close - 1);
-    if (!parse_seconds(text, true, out.time_us) && !parse_date_time(text, out.time_us))
-      throw InputError("timestamp '" + printable(text) +
-                       "': expected SECONDS.FRACTION or YYYY-MM-DD HH:MM:SS.FRACTION (candump -t a, A, d or z)");
+    std::string impossible;  // a date of the right form that does not exist
+    if (!parse_seconds(text, true, out.time_us) && !parse_date_time(text, out.time_us, &impossible))
+      throw InputError("timestamp '" + printable(text) + "': " +
+                       (impossible.empty()
+                            ? "expected SECONDS.FRACTION or YYYY-MM-DD HH:MM:SS.FRACTION (candump -t a, A, d or z)"
+                            : impossible));
     out.timestamp.assign(text.data(), text.size());
     line = line.substr(close + 1);
   }
@@ -77,7 +80,8 @@ bool parse_candump_output_line(std::string_view line, CandumpOutputState& state,
     if (!valid_fd_length(bytes))
       throw InputError("CAN FD length " + printable(len) + ": a CAN FD frame holds 0..8, 12, 16, 20, 24, 32, 48 or 64 bytes");
   } else {
-    throw InputError("length '" + printable(len) + "': expected [0]..[8], or [NN] for CAN FD" + std::string(kShape));
+    throw InputError("length '" + printable(len) + "': expected [0]..[8], {0}..{F} (candump -8's raw DLC), or [NN] for CAN FD" +
+                     std::string(kShape));
   }
   if (!fd && i + 1 < n && f[i] == "remote" && f[i + 1] == "request") {
     if (out.kind == FrameKind::error) throw InputError("a remote error frame");

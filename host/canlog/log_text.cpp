@@ -1,5 +1,7 @@
 #include "canlog/log_text.hpp"
 
+#include <cstdio>
+
 namespace kingpin::host {
 
 size_t split_fields(std::string_view line, std::string_view* out, size_t max) {
@@ -55,19 +57,55 @@ int64_t days_from_civil(int y, int m, int d) {
   return era * 146097 + doe - 719468;
 }
 
+bool leap_year(int y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
+
+int days_in_month(int y, int m) {
+  static const int kDays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  return m == 2 && leap_year(y) ? 29 : kDays[m - 1];
+}
+
+std::string two_digits(int v) {  // 0..99
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "%02d", v);
+  return buf;
+}
+
+// Why the fields of a well-formed date and time are no moment; "" when
+// they are one.
+std::string impossible(int y, int mo, int d, int h, int mi, int s) {
+  static const char* const kMonths[12] = {"January", "February", "March",     "April",   "May",      "June",
+                                          "July",    "August",   "September", "October", "November", "December"};
+  if (y < 1970) return "year " + std::to_string(y) + " is before 1970, where POSIX time starts";
+  if (mo < 1 || mo > 12) return "month " + two_digits(mo) + " does not exist (01..12)";
+  const int days = days_in_month(y, mo);
+  if (d < 1 || d > days)
+    return "day " + two_digits(d) + " does not exist: " + kMonths[mo - 1] + " " + std::to_string(y) + " has " +
+           std::to_string(days) + " days";
+  if (h > 23) return "hour " + two_digits(h) + " does not exist (00..23)";
+  if (mi > 59) return "minute " + two_digits(mi) + " does not exist (00..59)";
+  if (s == 60) return "second 60, a leap second: candump's clock (POSIX time) has none, its seconds are 00..59";
+  if (s > 59) return "second " + two_digits(s) + " does not exist (00..59)";
+  return "";
+}
+
 }  // namespace
 
-bool parse_date_time(std::string_view t, uint64_t& us) {
+bool parse_date_time(std::string_view t, uint64_t& us, std::string* why) {
   int y = 0, mo = 0, d = 0, h = 0, mi = 0, s = 0;
   if (t.size() < 19 || !digits_at(t, 0, 4, y) || t[4] != '-' || !digits_at(t, 5, 2, mo) || t[7] != '-' ||
       !digits_at(t, 8, 2, d) || t[10] != ' ' || !digits_at(t, 11, 2, h) || t[13] != ':' ||
       !digits_at(t, 14, 2, mi) || t[16] != ':' || !digits_at(t, 17, 2, s))
     return false;
-  if (y < 1970 || mo < 1 || mo > 12 || d < 1 || d > 31 || h > 23 || mi > 59 || s > 60) return false;
   uint64_t fraction = 0;
   if (t.size() > 19) {
     if (t[19] != '.' || !parse_seconds(t.substr(18), true, fraction)) return false;  // "S.FFFFFF"
     fraction %= 1000000u;
+  }
+  // The form is right: what is wrong now is the date or the time.
+  const std::string reason = impossible(y, mo, d, h, mi, s);
+  if (!reason.empty()) {
+    if (why != nullptr) *why = reason;
+    return false;
   }
   const int64_t seconds = days_from_civil(y, mo, d) * 86400 + h * 3600 + mi * 60 + s;
   us = static_cast<uint64_t>(seconds) * 1000000u + fraction;

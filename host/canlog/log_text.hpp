@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "canlog/digits.hpp"
@@ -37,9 +38,17 @@ size_t split_fields(std::string_view line, std::string_view* out, size_t max);
 // digits cut. False for anything else.
 bool parse_seconds(std::string_view text, bool need_point, uint64_t& us);
 
-// "YYYY-MM-DD HH:MM:SS.FRACTION" (candump -t A) -> microseconds since 1970
-// as if the date were UTC.
-bool parse_date_time(std::string_view text, uint64_t& us);
+// "YYYY-MM-DD HH:MM:SS.FRACTION" (candump -t A; the point and fraction
+// optional) -> microseconds since 1970 as if the date were UTC. False for
+// text of another form; false too, with `why` (if given) saying what, for a
+// date or time that cannot be: a year before 1970, month 00 or 13, a day
+// its month does not have (2023-02-30, 2023-04-31, 2023-02-29: leap years
+// by the Gregorian rule), hour 24, minute 60. Second 60 as well: candump
+// prints the kernel's clock, POSIX time, which has no leap seconds
+// (23:59:60 never comes out of localtime()), so a log that holds one was
+// not written by candump, and reading it as the next day's 00:00:00 would
+// put two frames a second apart at the same time.
+bool parse_date_time(std::string_view text, uint64_t& us, std::string* why = nullptr);
 
 // A CAN FD payload length (0..8, 12, 16, 20, 24, 32, 48, 64)?
 bool valid_fd_length(int bytes);

@@ -270,6 +270,13 @@ check "long names: header and message column" \
   test "$(head -n 2 "$work/long.csv" | cut -d, -f4,9 | tr '\n' ' ')" = "message,Cut_Signal_Whose_Name_Is_Longer_Than_32 Cut_Message_Whose_Name_Is_Longer_Than_32,246 "
 
 # --- issue 17, item 10: messages that say what is really wrong ------------------
+# candump -t A: a date that does not exist is refused with the file and line.
+printf '(2023-02-28 12:00:00.000000)  vcan0  120   [1]  01\n(2023-02-30 12:00:00.000000)  vcan0  120   [1]  02\n' >"$work/feb30.log"
+expect 2 "feb30.log:2: timestamp '2023-02-30 12:00:00.000000': day 30 does not exist: February 2023 has 28 days$" \
+  "candump -t A: February 30 refused" -- "$kingpin" decode "$work/feb30.log"
+printf '(2016-12-31 23:59:60.000000)  vcan0  120   [1]  01\n' >"$work/leap.log"
+expect 2 "leap.log:1: timestamp '2016-12-31 23:59:60.000000': second 60, a leap second" \
+  "candump -t A: a leap second refused" -- "$kingpin" decode "$work/leap.log"
 # DBC: a factor of 1001 decimals and lengths 0 and 65 are per-message
 # warnings (exit 0, the rest decoded) that say which limit they broke.
 { printf 'BU_: A\nBO_ 1 F: 1 A\n SG_ S : 0|8@1+ (0.'; head -c 1000 /dev/zero | tr '\0' 0; printf '1,0) [0|1] "" A\n'

@@ -138,7 +138,9 @@ TEST(CandumpLog, RefusesOtherLineShapes) {
   CHECK(contains(error_of("(17000a0000.000000) vcan0 120#00"), "SECONDS.FRACTION"));
   CHECK(contains(error_of("(1.0000000001) vcan0 120#00"), "SECONDS.FRACTION"));
   CHECK(contains(error_of("(1.000000) vcan0"), "INTERFACE ID#DATA"));
-  CHECK(contains(error_of("(1.000000) vcan0 120#00 extra"), "unexpected text"));
+  CHECK(contains(error_of("(1.000000) vcan0 120#00 extra"), "unexpected text after the frame: 'extra'"));
+  // After a direction, which may be there, the field that may not is named.
+  CHECK(contains(error_of("(1.000000) vcan0 120#00 R extra"), "unexpected text after the frame: 'extra'"));
   CHECK(contains(error_of("(1.000000) averyveryverylongname0 120#00"), "15 characters"));
 }
 
@@ -249,12 +251,73 @@ TEST(CandumpLog, ReadsCandumpsDefaultOutput) {
 
 TEST(CandumpLog, RefusesBrokenDefaultOutputLines) {
   CHECK(contains(read_all("  vcan0  120   [8]  D2 04\n").error, "t.log:1: expected 8 data bytes, got 2"));
-  CHECK(contains(read_all("  vcan0  120   [9]  D2 04\n").error, "length '[9]'"));
+  CHECK(contains(read_all("  vcan0  120   [9]  D2 04\n").error, "length '[9]': expected [0]..[8], {0}..{F} (candump -8's raw DLC), or [NN]"));
   CHECK(contains(read_all("  vcan0  120  [13]  D2 04\n").error, "CAN FD length [13]"));
   CHECK(contains(read_all("  vcan0  120   [1]  0x\n").error, "data byte '0x'"));
   CHECK(contains(read_all("  vcan0  120   [1]  01 extra\n").error, "unexpected text after the 1 data bytes"));
   CHECK(contains(read_all("  vcan0  120   [1]  00000001\n").error, "binary"));
   CHECK(contains(read_all("(1.5  vcan0  120   [1]  01\n").error, "timestamp without its ')'"));
+}
+
+// Issue 17, item 10: candump -t A's date is read only when it is a moment
+// that exists; else the error names the file, line and what cannot be. No
+// leap second: candump prints POSIX time, whose seconds are 00..59.
+TEST(CandumpLog, RefusesADateOrTimeThatDoesNotExist) {
+  const auto line = [](const std::string& when) {
+    return "(2023-11-14 22:13:20.000000)  can0  120   [1]  01\n(" + when + ")  can0  120   [1]  02\n";
+  };
+  const struct {
+    const char* when;
+    const char* error;
+  } refused[] = {
+      {"2023-02-30 10:00:00.000000", "day 30 does not exist: February 2023 has 28 days"},
+      {"2023-02-29 10:00:00.000000", "day 29 does not exist: February 2023 has 28 days"},
+      {"2100-02-29 10:00:00.000000", "day 29 does not exist: February 2100 has 28 days"},  // not a leap year
+      {"2023-04-31 10:00:00.000000", "day 31 does not exist: April 2023 has 30 days"},
+      {"2023-11-00 10:00:00.000000", "day 00 does not exist: November 2023 has 30 days"},
+      {"2023-13-01 10:00:00.000000", "month 13 does not exist (01..12)"},
+      {"2023-00-01 10:00:00.000000", "month 00 does not exist (01..12)"},
+      {"2023-11-14 24:00:00.000000", "hour 24 does not exist (00..23)"},
+      {"2023-11-14 12:60:00.000000", "minute 60 does not exist (00..59)"},
+      {"2016-12-31 23:59:60.000000", "second 60, a leap second: candump's clock (POSIX time) has none"},
+      {"2023-11-14 12:00:61", "second 61 does not exist (00..59)"},
+      {"1969-12-31 23:59:59.000000", "year 1969 is before 1970"},
+  };
+  for (const auto& c : refused) {
+    const ReadAll r = read_all(line(c.when));
+    const std::string want = std::string("t.log:2: timestamp '") + c.when + "': " + c.error;
+    CHECK_TEXT(r.error.rfind(want, 0) == 0, (r.error + " | wanted " + want).c_str());
+  }
+  // Text of another form still hears which forms there are.
+  CHECK(contains(read_all(line("2023-11-14T10:00:00")).error,
+                 "t.log:2: timestamp '2023-11-14T10:00:00': expected SECONDS.FRACTION or YYYY-MM-DD HH:MM:SS.FRACTION"));
+  // Days that exist: leap days of leap years, month ends, the last microsecond of a year.
+  const struct {
+    const char* when;
+    uint64_t us;
+  } read[] = {
+      {"2024-02-29 00:00:00.000000", 1709164800000000ull},
+      {"2000-02-29 12:00:00", 951825600000000ull},
+      {"2023-04-30 23:59:59.5", 1682899199500000ull},
+      {"2023-12-31 23:59:59.999999", 1704067199999999ull},
+      {"1970-01-01 00:00:00.000000", 0},
+  };
+  for (const auto& c : read) {
+    const ReadAll r = read_all(line(c.when));
+    STRCMP_EQUAL("", r.error.c_str());
+    LONGS_EQUAL(2, r.frames.size());
+    UNSIGNED_LONGLONGS_EQUAL(c.us, r.frames[1].time_us);
+  }
+}
+
+// An ASC file's date header is not read (its times are the events' own
+// seconds), so an impossible one changes no time and is let be.
+TEST(CandumpLog, AnAscDateHeaderChangesNoTime) {
+  const ReadAll r = read_all("date Thu Feb 30 25:61:60 2023\nbase hex  timestamps absolute\n   0.250000 1  120  Rx   d 1 01\n");
+  STRCMP_EQUAL("", r.error.c_str());
+  LONGS_EQUAL(1, r.frames.size());
+  UNSIGNED_LONGLONGS_EQUAL(250000, r.frames[0].time_us);
+  STRCMP_EQUAL("0.250000", r.frames[0].timestamp.c_str());
 }
 
 // Vector ASC as log2asc writes it (can-utils) and CANalyzer exports it.
@@ -325,6 +388,12 @@ TEST(CandumpLog, RefusesBrokenAscLines) {
   CHECK(contains(read_all(head + "   0.1 CANFD 1 Rx 120 0 0 9 8 01 02 03 04 05 06 07 08 1 2 1000\n").error,
                  "length 8 does not match DLC 9"));
   CHECK(contains(read_all(head + "   0.1 CANXL 1 Rx 120\n").error, "CAN XL"));
+  // Each refusal says what was expected.
+  CHECK(contains(read_all(head + "   0.1 1  120  Rx   r 88\n").error, "remote frame DLC '88': expected one hex digit"));
+  CHECK(contains(read_all(head + "   0.1 CANFD 1 Rx 120 0 0 9 123 01\n").error,
+                 "CANFD: DLC '9' and length '123': expected one hex digit and a byte count of 1 or 2 decimal digits"));
+  CHECK(contains(read_all(head + "   0.1 CANFD 1 Rx 120 0 0 9 12 01 02 03 04 05 06 07 08 09 0A 0B 0C 1 2 0\n").error,
+                 "CANFD line of a classic frame (its flags lack 0x1000) with 12 bytes: a classic frame holds 0..8"));
   CHECK(contains(read_all(head + "garbage here\n").error, "t.log:3: expected a Vector ASC line"));
 }
 
