@@ -25,6 +25,8 @@ if(NOT KINGPIN_HOST AND CMAKE_SYSTEM_PROCESSOR STREQUAL "cortex-m3")
   add_compile_options(-fstack-usage -fcallgraph-info=su)
 endif()
 
+include(cmake/rooms.cmake)
+
 add_subdirectory(firmware)
 add_subdirectory(hal)
 

@@ -3,8 +3,9 @@
 
 # The allocation-free in-memory bus and manual clock: header-only,
 # freestanding, for every build (the host's tests and the target images).
+# Its headers are included as "hal/...".
 add_library(kingpin_hal_static INTERFACE)
-target_include_directories(kingpin_hal_static INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+kingpin_facade(kingpin_hal_static INTERFACE hal ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kingpin_hal_static INTERFACE kingpin_core_headers)
 
 if(KINGPIN_HOST)
@@ -14,8 +15,7 @@ if(KINGPIN_HOST)
     memory_bus.cpp
     socketcan_bus.cpp
   )
-  target_include_directories(kingpin_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(kingpin_hal PUBLIC kingpin_core PRIVATE kingpin_warnings)
+  target_link_libraries(kingpin_hal PUBLIC kingpin_hal_static kingpin_core PRIVATE kingpin_warnings)
 elseif(KINGPIN_MPS2)
   # QEMU's mps2-an385 board. An object library, so the startup code, the
   # vectors and the __sinit override are always linked, not picked from an

@@ -1,4 +1,4 @@
-#include "clock.hpp"
+#include "hal/clock.hpp"
 
 #include <time.h>
 

@@ -1,4 +1,4 @@
-#include "memory_bus.hpp"
+#include "hal/memory_bus.hpp"
 
 namespace kingpin::hal {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "can_bus.hpp"
+#include "hal/can_bus.hpp"
 
 namespace kingpin::hal {
 

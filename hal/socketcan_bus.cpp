@@ -1,4 +1,4 @@
-#include "socketcan_bus.hpp"
+#include "hal/socketcan_bus.hpp"
 
 #include <errno.h>
 #include <linux/can.h>

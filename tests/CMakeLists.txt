@@ -33,3 +33,9 @@ add_subdirectory(vcan)
 if(KINGPIN_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The rooms of host/ as the build enforces them (docs/architecture.md).
+add_test(NAME build.rooms
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/rooms.sh ${CMAKE_BINARY_DIR}/compile_commands.json
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(build.rooms PROPERTIES FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")

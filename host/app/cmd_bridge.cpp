@@ -1,6 +1,5 @@
 #include "app/cmd_bridge.hpp"
 
-#include <csignal>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -9,21 +8,17 @@
 
 #include "bridge/bridge.hpp"
 #include "can/messages.hpp"
-#include "clock.hpp"
+#include "hal/clock.hpp"
 #include "common/input_error.hpp"
+#include "common/stop_signals.hpp"
+#include "app/corner_file_options.hpp"
 #include "calibration/car_option.hpp"
 #include "common/output_file.hpp"
 #include "calibration/module_setup.hpp"
-#include "socketcan_bus.hpp"
+#include "hal/socketcan_bus.hpp"
 
 namespace kingpin::host {
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-volatile std::sig_atomic_t g_report = 0;
-
-void on_signal(int) { g_stop = 1; }
-void on_report_signal(int) { g_report = 1; }  // SIGUSR1: the counters now, as dd does
 
 // --duration and --stats: a year at most, so microseconds fit 64 bits.
 constexpr long kMaxSeconds = 366L * 24 * 3600;
@@ -62,23 +57,14 @@ void run(const BridgeOptions& o) {
                 [](const std::string& s) { std::cerr << "kingpin bridge: " << s << '\n'; });
   tables.apply(bridge.module());
 
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  struct sigaction report {};
-  report.sa_handler = on_report_signal;
-  sigemptyset(&report.sa_mask);
-  sigaction(SIGUSR1, &report, nullptr);
+  install_stop_signals(/*report=*/true);  // SIGUSR1: the counters now
 
   const uint64_t start = hal::monotonic_us();
   uint64_t next_stats = start + static_cast<uint64_t>(o.stats_period_s * 1e6);
-  while (g_stop == 0) {
+  while (!stop_requested()) {
     const uint64_t now = hal::monotonic_us();
     if (o.duration_s > 0 && now - start >= static_cast<uint64_t>(o.duration_s * 1e6)) break;
-    if (g_report != 0) {
-      g_report = 0;
+    if (take_report_request()) {
       std::cerr << "kingpin bridge: " << bridge.summary_line() << std::endl;
     }
     if (o.stats_period_s > 0 && now >= next_stats) {
@@ -107,12 +93,7 @@ void add_bridge_command(CLI::App& app, CommandMode mode) {
   cmd->add_option("--car", o->car,
                   "vehicle file (TOML): its four wheels' tables, instead of --front/--rear/--fr/--rr; with "
                   "a rear axle also RoadCamber_xx and BodyAttitude every 10 ms (camber to the road)");
-  cmd->add_option("--front", o->files.front, "front-left corner geometry (TOML, left-hand)");
-  cmd->add_option("--rear", o->files.rear, "rear-left corner geometry (left-hand)");
-  cmd->add_option("--fr", o->files.front_right,
-                  "front-right geometry in the left-hand convention (default: mirror --front)");
-  cmd->add_option("--rr", o->files.rear_right,
-                  "rear-right geometry in the left-hand convention (default: mirror --rear)");
+  add_corner_file_options(*cmd, o->files);
   cmd->add_option("--stats", o->stats_period_s,
                   "print the counters to standard error every SECONDS")
       ->expected(0, 1)

@@ -14,6 +14,7 @@
 #include "can/messages.hpp"
 #include "canlog/candump_log.hpp"
 #include "common/input_error.hpp"
+#include "app/corner_file_options.hpp"
 #include "calibration/car_option.hpp"
 #include "common/input_file.hpp"
 #include "common/output_file.hpp"
@@ -168,12 +169,7 @@ void add_replay_command(CLI::App& app, CommandMode mode) {
   cmd->add_option("--car", o->car,
                   "vehicle file (TOML): its four wheels' tables (and, with a rear axle, its geometry for "
                   "camber to the road), instead of geometry files");
-  cmd->add_option("--front", o->files.front, "front-left corner geometry (TOML, left-hand)");
-  cmd->add_option("--rear", o->files.rear, "rear-left corner geometry (left-hand)");
-  cmd->add_option("--fr", o->files.front_right,
-                  "front-right geometry in the left-hand convention (default: mirror the front)");
-  cmd->add_option("--rr", o->files.rear_right,
-                  "rear-right geometry in the left-hand convention (default: mirror the rear)");
+  add_corner_file_options(*cmd, o->files);
   cmd->add_option("--iface", o->iface,
                   "use only the frames of this interface (candump's name, e.g. can1; an ASC log's "
                   "channel number): without it, a log with frames from several interfaces is refused");

@@ -1,12 +1,7 @@
 #include "app/cmd_sensors.hpp"
 
-#include <errno.h>
-#include <time.h>
-
 #include <cmath>
-#include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -18,28 +13,22 @@
 
 #include "app/cli_ranges.hpp"
 #include "can/messages.hpp"
-#include "canlog/candump_log.hpp"
-#include "clock.hpp"
 #include "common/exact_decimal.hpp"
 #include "common/input_error.hpp"
-#include "common/output_file.hpp"
+#include "common/stop_signals.hpp"
+#include "hal/clock.hpp"
 #include "model/geometry_file.hpp"
 #include "sensors/damper_lengths.hpp"
 #include "sensors/sensor_csv.hpp"
 #include "sensors/sensor_profiles.hpp"
 #include "sensors/sensor_stream.hpp"
-#include "socketcan_bus.hpp"
+#include "sensors/stream_sinks.hpp"
 
 namespace kingpin::host {
 namespace {
 
 constexpr double kMaxRateHz = 10000.0;
 constexpr uint64_t kMaxCycles = 10000000;
-constexpr uint64_t kRetryUs = 100;            // between sends refused with ENOBUFS/EAGAIN
-constexpr uint64_t kMaxBlockedUs = 1000000;   // then give up
-
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
 
 struct SensorsOptions {
   std::string iface;
@@ -140,96 +129,6 @@ Plan csv_plan(const SensorsOptions& o) {
   return p;
 }
 
-// --- sinks --------------------------------------------------------------------
-
-class LogSink {
- public:
-  // `inputs`: every file the command read (--csv, the --damper
-  // geometries), which the log must not be written over.
-  // `path` "-": standard output.
-  LogSink(const std::string& path, const std::string& iface, uint64_t epoch_us,
-          const std::vector<std::string>& inputs)
-      : iface_(iface), epoch_us_(epoch_us) {
-    if (!is_standard_output(path)) file_.emplace(path, "--out", inputs);
-  }
-  bool write(const StreamFrame& f) {
-    if (g_stop != 0) return false;
-    std::ostream& out = file_ ? file_->stream() : standard_output();
-    out << format_log_line(epoch_us_ + f.time_us, iface_, f.frame) << '\n';
-    return static_cast<bool>(out);
-  }
-  void finish() {
-    if (file_) file_->commit();
-  }
-
- private:
-  std::string iface_;
-  uint64_t epoch_us_;
-  std::optional<OutputFile> file_;
-};
-
-timespec timespec_of(uint64_t us) {
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(us / 1000000u);
-  ts.tv_nsec = static_cast<long>((us % 1000000u) * 1000u);
-  return ts;
-}
-
-// Sleeps until `deadline_us` of CLOCK_MONOTONIC; false when a signal asks to stop.
-bool sleep_until(uint64_t deadline_us) {
-  const timespec ts = timespec_of(deadline_us);
-  for (;;) {
-    const int r = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
-    if (g_stop != 0) return false;
-    if (r == 0) return true;
-    if (r != EINTR) throw std::runtime_error(std::string("clock_nanosleep failed: ") + std::strerror(r));
-  }
-}
-
-class BusSink {
- public:
-  BusSink(const std::string& iface, bool fast)
-      : iface_(iface), fast_(fast), bus_(iface, {}, /*receive_errors=*/false, /*receive_buffer_bytes=*/4096) {
-    if (!bus_.is_open()) throw std::runtime_error(bus_.last_error());
-  }
-  bool write(const StreamFrame& f) {
-    if (!started_) {
-      started_ = true;
-      start_us_ = hal::monotonic_us();
-      first_us_ = f.time_us;
-    }
-    if (!fast_ && !sleep_until(start_us_ + (f.time_us - first_us_))) return false;
-    uint64_t blocked_since = 0;
-    for (;;) {
-      const hal::BusStatus s = bus_.send(f.frame);
-      if (s == hal::BusStatus::ok) {
-        ++sent_;
-        return true;
-      }
-      if (s != hal::BusStatus::would_block)
-        throw std::runtime_error(bus_.last_error() + " (after " + std::to_string(sent_) + " frames)");
-      ++retries_;
-      const uint64_t now = hal::monotonic_us();
-      if (blocked_since == 0) blocked_since = now;
-      if (now - blocked_since > kMaxBlockedUs)
-        throw std::runtime_error(iface_ + ": send queue still full after " +
-                                 std::to_string(kMaxBlockedUs / 1000) + " ms");
-      if (!sleep_until(now + kRetryUs)) return false;
-    }
-  }
-  uint64_t retries() const { return retries_; }
-
- private:
-  std::string iface_;
-  bool fast_;
-  hal::SocketCanBus bus_;
-  bool started_ = false;
-  uint64_t start_us_ = 0;
-  uint64_t first_us_ = 0;
-  uint64_t retries_ = 0;
-  uint64_t sent_ = 0;
-};
-
 // What `kingpin decode` (and candump's format) can read back: 1 to 15
 // printable characters without blanks (Linux's IFNAMSIZ less the NUL).
 void check_log_iface(const std::string& name) {
@@ -324,11 +223,7 @@ void run(const SensorsOptions& o) {
   // SIGINT/SIGTERM stop either sink after a whole frame: the bus's last
   // frame is sent, the log's written lines are kept (and its file
   // renamed into place, not left as a temporary one).
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  install_stop_signals();
   std::optional<LogSink> log;
   std::optional<BusSink> bus;
   std::string where;
@@ -336,7 +231,7 @@ void run(const SensorsOptions& o) {
     const uint64_t epoch_us = o.epoch.empty() ? hal::realtime_us() : epoch_of(o.epoch);
     std::vector<std::string> inputs = {o.csv};
     for (const std::string& text : o.dampers) inputs.push_back(parse_damper_option(text).second);
-    log.emplace(o.out, o.log_iface, epoch_us, inputs);
+    log.emplace(is_standard_output(o.out) ? "" : o.out, o.log_iface, epoch_us, inputs);
     where = is_standard_output(o.out) ? "written to standard output" : "written to " + o.out;
   } else {
     bus.emplace(o.iface, o.fast);
@@ -354,7 +249,7 @@ void run(const SensorsOptions& o) {
   if (faults.stall_slot >= 0)
     line << " (" << kSlotNames[faults.stall_slot] << " from " << seconds_text(static_cast<double>(faults.stall_us) * 1e-6) << " s)";
   if (bus && bus->retries() > 0) line << ", " << bus->retries() << " send retries";
-  if (g_stop != 0) line << "; interrupted after " << n.cycles << " of " << plan.cycles << " cycles";
+  if (stop_requested()) line << "; interrupted after " << n.cycles << " of " << plan.cycles << " cycles";
   std::cerr << line.str() << '\n';
 }
 

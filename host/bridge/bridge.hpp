@@ -10,7 +10,7 @@
 #include <string>
 
 #include "bridge/bus_clock.hpp"
-#include "can_bus.hpp"
+#include "hal/can_bus.hpp"
 #include "bridge/latency_histogram.hpp"
 #include "module/module.hpp"
 

@@ -15,7 +15,7 @@
 #include "kinematics/solver.hpp"
 #include "module/configure.hpp"
 #include "module/module.hpp"
-#include "static_memory_bus.hpp"
+#include "hal/static_memory_bus.hpp"
 #include "tables/build_tables.hpp"
 #include "tables/corner_tables.hpp"
 #include "text_line.hpp"

@@ -11,7 +11,7 @@
 
 #include "bridge/bridge.hpp"
 #include "can/messages.hpp"
-#include "memory_bus.hpp"
+#include "hal/memory_bus.hpp"
 #include "support/fake_bus.hpp"
 
 namespace bridge_rig {

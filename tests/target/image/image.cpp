@@ -10,7 +10,7 @@
 #include "../default_geometry.hpp"
 #include "../text_line.hpp"
 #include "frame_checks.hpp"
-#include "static_memory_bus.hpp"
+#include "hal/static_memory_bus.hpp"
 #include "module/configure.hpp"
 #include "module/module.hpp"
 #include "platform.hpp"
