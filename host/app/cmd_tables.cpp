@@ -1,4 +1,5 @@
 #include "app/cmd_tables.hpp"
+#include "app/cli_ranges.hpp"
 
 #include <cctype>
 #include <cstdio>
@@ -52,6 +53,8 @@ void print_worst(const char* name, const char* unit, double error, double travel
 
 // Every check that needs no file.
 void check(const TablesOptions& o) {
+  if (o.emit_cpp == "-")
+    throw InputError("--emit-cpp -: standard output carries the tables' report; give the header a file");
   if (o.samples < 1 || o.samples > 64)
     throw InputError("--samples: must be between 1 and 64, got " + std::to_string(o.samples));
   if (o.car.empty() == o.geometry.empty())
@@ -157,7 +160,8 @@ void add_tables_command(CLI::App& app, CommandMode mode) {
   cmd->add_option("--corner", o->corner, "with --car: front|rear [left|right] or fl, fr, rl, rr (default fl)")
       ->expected(1, 2);
   cmd->add_option("--emit-cpp", o->emit_cpp,
-                  "write the tables as a constexpr C++ header (kingpin::rom::NAME) to FILE");
+                  "write the tables as a constexpr C++ header (kingpin::rom::NAME) to FILE")
+      ->transform(output_path());
   cmd->add_option("--name", o->name, "identifier in the header (default: the file's stem; with --car, the car file's stem and "
                   "the wheel, e.g. fs_car_fr)");
   cmd->add_option("--samples", o->samples,

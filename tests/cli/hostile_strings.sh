@@ -113,6 +113,10 @@ expect 2 "^kingpin: .*the file name is empty" "sensors --out '' is refused" -- \
 "$kingpin" corner "$car" front right >fr2.toml 2>/dev/null
 check "corner takes \"front right\" as one argument, as tables --corner does" \
   bash -c 'test -s fr.toml && cmp -s fr.toml fr2.toml'
+expect 2 "^kingpin: --emit-cpp -: standard output carries the tables' report" "tables --emit-cpp - is refused" -- \
+  "$kingpin" tables "$geo" --emit-cpp -
+expect 2 "^kingpin: .*the file name is empty" "tables --emit-cpp '' is refused" -- \
+  "$kingpin" tables "$geo" --emit-cpp ""
 expect 2 "^kingpin: -o -: with --summary" "-o - with --summary is refused" -- \
   "$kingpin" vehicle "$car" --roll=0:1 --steps 2 -o - --summary
 
