@@ -14,6 +14,7 @@
 #include "app/cli_ranges.hpp"
 #include "can/messages.hpp"
 #include "common/exact_decimal.hpp"
+#include "common/format_fixed.hpp"
 #include "common/input_error.hpp"
 #include "common/stop_signals.hpp"
 #include "hal/clock.hpp"
@@ -48,11 +49,7 @@ struct SensorsOptions {
   std::vector<std::string> dampers;  // SLOT=GEOMETRY.toml
 };
 
-std::string seconds_text(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", s);
-  return buf;
-}
+std::string seconds_text(double s) { return format_g(s); }
 
 uint64_t to_us(double s) { return static_cast<uint64_t>(std::llround(s * 1e6)); }
 

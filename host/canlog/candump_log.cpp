@@ -62,7 +62,8 @@ bool CandumpReader::read_line(std::string_view& line) {
     if (s.at < s.buffer.size()) {
       const char* from = s.buffer.data() + s.at;
       const size_t left = s.buffer.size() - s.at;
-      const void* nl = std::memchr(from, '\n', left);
+      // A search of the read buffer, not of a C string (no terminator to keep).
+      const void* nl = std::memchr(from, '\n', left);  // NOLINT(bugprone-not-null-terminated-result)
       const size_t len = nl != nullptr ? static_cast<size_t>(static_cast<const char*>(nl) - from) : left;
       if (s.long_line.size() + len > kMaxLine) {
         ++line_;
@@ -115,8 +116,8 @@ void CandumpReader::check_text(std::string_view chunk, bool first) {
     if (!binary_byte(c)) continue;
     line_ += 1 + static_cast<int>(newlines);  // the line the byte is on
     if (c == 0x1B) fail("colour codes in the log (candump -c): log without -c, or with -l");
-    char byte[8];
-    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned>(c));
+    char byte[8];  // "0x" and two hex digits
+    (void)std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned>(c));
     fail(std::string("not a text log: binary data (byte ") + byte + ")");
   }
 }
@@ -152,8 +153,8 @@ void CandumpReader::fail(const std::string& message) const {
 }
 
 std::string format_log_time(uint64_t time_us) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%010llu.%06llu", static_cast<unsigned long long>(time_us / 1000000u),
+  char buf[40];  // at most 20 + 1 + 6 characters: never cut
+  (void)std::snprintf(buf, sizeof buf, "%010llu.%06llu", static_cast<unsigned long long>(time_us / 1000000u),
                 static_cast<unsigned long long>(time_us % 1000000u));
   return buf;
 }
@@ -161,8 +162,8 @@ std::string format_log_time(uint64_t time_us) {
 std::string format_log_line(uint64_t time_us, const std::string& iface, const can::CanFrame& f) {
   static const char kHex[] = "0123456789ABCDEF";
   std::string s = "(" + format_log_time(time_us) + ") " + iface + " ";
-  char id[8];
-  std::snprintf(id, sizeof id, "%03X", static_cast<unsigned>(f.id & 0x7FFu));
+  char id[8];  // three hex digits
+  (void)std::snprintf(id, sizeof id, "%03X", static_cast<unsigned>(f.id & 0x7FFu));
   s += id;
   s += '#';
   const int n = f.dlc > 8 ? 8 : f.dlc;

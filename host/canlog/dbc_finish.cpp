@@ -205,8 +205,8 @@ void finish_dbc(DbcBuild& b) {
   for (size_t i = 0; i < b.dbc.messages.size(); ++i) {
     const DbcMessage& m = b.dbc.messages[i];
     if (m.decoded()) continue;
-    char id[16];
-    std::snprintf(id, sizeof id, m.extended ? "0x%08X" : "0x%03X", static_cast<unsigned>(m.id));
+    char id[16];  // "0x" and at most eight hex digits
+    (void)std::snprintf(id, sizeof id, m.extended ? "0x%08X" : "0x%03X", static_cast<unsigned>(m.id));
     all.emplace_back(b.problem_line[i], "message " + printable(m.name) + " (" + id + "): " + m.unsupported +
                                             "; its frames are listed, not decoded");
   }

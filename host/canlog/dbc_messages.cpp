@@ -1,4 +1,5 @@
 // BO_ and SG_: messages and their signals.
+#include <charconv>
 #include <cstdlib>
 
 #include "canlog/dbc_build.hpp"
@@ -29,7 +30,8 @@ int read_small(StatementCursor& c, const char* what, int min, int max, const cha
   const int line = c.line();
   const std::string_view w = c.word(what);
   const std::string_view d = significant(w);
-  const int v = d.empty() || d.size() > 9 ? -1 : std::atoi(std::string(d).c_str());
+  int v = -1;  // at most nine digits: from_chars cannot overflow
+  if (!d.empty() && d.size() <= 9) (void)std::from_chars(d.data(), d.data() + d.size(), v);
   if (v < min || v > max)
     throw StatementError{line, std::string(what) + " '" + printable(w) + "': expected " + std::to_string(min) +
                                    ".." + std::to_string(max) + " " + unit};
@@ -103,7 +105,8 @@ void read_message(DbcBuild& b, const DbcStatement& s) {
       throw StatementError{line, "message length '" + printable(w) + "' is not a number of bytes (0..64)"};
     // More than 64 is kept, to be listed but not decoded; its value only
     // needs to stay above 64.
-    m.dlc = length.size() > 3 ? kMaxBytes + 1 : std::atoi(std::string(length).c_str());
+    m.dlc = kMaxBytes + 1;
+    if (length.size() <= 3) (void)std::from_chars(length.data(), length.data() + length.size(), m.dlc);
   } catch (const StatementError& e) {
     b.skip_signals = true;  // its signals cannot be placed: skip them
     b.warn(e.line, "cannot read the message (" + e.what + "); it and its signals are skipped");
@@ -206,7 +209,8 @@ void read_signal(DbcBuild& b, const DbcStatement& s) {
     b.problem(m, s.line, "signal " + printable(sig.name) + ": the name is " + kIdentifierRule);
     return;
   }
-  if (!b.add_signal(m, std::move(sig))) b.problem(m, s.line, "signal " + printable(sig.name) + " is defined twice");
+  const std::string name = sig.name;  // add_signal takes the signal
+  if (!b.add_signal(m, std::move(sig))) b.problem(m, s.line, "signal " + printable(name) + " is defined twice");
 }
 
 }  // namespace kingpin::host

@@ -137,8 +137,8 @@ ColumnLayout layout_columns(const DbcFile& dbc, const DecodeSelection& sel) {
       // message's ID, and a number should that clash too ('@' and '~' are in
       // no DBC identifier, so no other column has them).
       if (!used.insert(folded(name)).second) {
-        char id[24];
-        std::snprintf(id, sizeof id, "@0x%X%s", static_cast<unsigned>(m.id), m.extended ? "x" : "");
+        char id[24];  // "@0x", at most eight hex digits and "x"
+        (void)std::snprintf(id, sizeof id, "@0x%X%s", static_cast<unsigned>(m.id), m.extended ? "x" : "");
         const std::string base = name + id;
         name = base;
         for (int again = 2; !used.insert(folded(name)).second; ++again) name = base + "~" + std::to_string(again);

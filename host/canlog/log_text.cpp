@@ -65,9 +65,8 @@ int days_in_month(int y, int m) {
 }
 
 std::string two_digits(int v) {  // 0..99
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "%02d", v);
-  return buf;
+  const char digits[] = {static_cast<char>('0' + v / 10 % 10), static_cast<char>('0' + v % 10), '\0'};
+  return digits;
 }
 
 // Why the fields of a well-formed date and time are no moment; "" when
@@ -107,7 +106,7 @@ bool parse_date_time(std::string_view t, uint64_t& us, std::string* why) {
     if (why != nullptr) *why = reason;
     return false;
   }
-  const int64_t seconds = days_from_civil(y, mo, d) * 86400 + h * 3600 + mi * 60 + s;
+  const int64_t seconds = days_from_civil(y, mo, d) * 86400 + int64_t{h} * 3600 + int64_t{mi} * 60 + s;
   us = static_cast<uint64_t>(seconds) * 1000000u + fraction;
   return true;
 }

@@ -10,7 +10,7 @@ std::string format_fixed(double v, int decimals) {
   const int n = std::snprintf(nullptr, 0, format, decimals, v);
   if (n <= 0) return "?";
   std::string s(static_cast<size_t>(n) + 1, '\0');
-  std::snprintf(&s[0], s.size(), format, decimals, v);
+  if (std::snprintf(&s[0], s.size(), format, decimals, v) != n) return "?";
   s.resize(static_cast<size_t>(n));
   return s;
 }
@@ -20,6 +20,12 @@ std::string padded(const std::string& s, int width) {
   if (s.size() >= w) return s;
   const std::string fill(w - s.size(), ' ');
   return width < 0 ? s + fill : fill + s;
+}
+
+std::string format_g(double v) {
+  char buf[32];
+  const int n = std::snprintf(buf, sizeof buf, "%g", v == 0.0 ? 0.0 : v);
+  return n > 0 ? std::string(buf) : std::string();
 }
 
 }  // namespace kingpin::host

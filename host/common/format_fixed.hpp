@@ -10,6 +10,11 @@ namespace kingpin::host {
 
 std::string format_fixed(double v, int decimals);
 
+// `v` as printf's %g writes it (six significant digits, exponent form for
+// large and small magnitudes), with -0 written as 0: the one short form
+// for numbers in messages, titles and summaries.
+std::string format_g(double v);
+
 // `s` in a column `width` wide, as printf's %*s: right-aligned, or for a
 // negative width left-aligned; longer text is kept whole.
 std::string padded(const std::string& s, int width);

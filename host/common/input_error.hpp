@@ -25,9 +25,10 @@ class InputError : public std::runtime_error {
       if (u >= 0x20 && u != 0x7F) {
         out += c;
       } else {
-        char hex[8];
-        std::snprintf(hex, sizeof hex, "\\x%02X", u);
-        out += hex;
+        static const char kHex[] = "0123456789ABCDEF";
+        out += "\\x";
+        out += kHex[u >> 4];
+        out += kHex[u & 0x0F];
       }
     }
     return out;

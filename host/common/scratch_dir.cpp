@@ -15,8 +15,9 @@ ScratchDir::ScratchDir() {
 }
 
 ScratchDir::~ScratchDir() {
-  for (const std::string& f : files_) std::remove(f.c_str());
-  rmdir(path_.c_str());
+  // Best effort: a file that was never written is not there to remove.
+  for (const std::string& f : files_) (void)std::remove(f.c_str());
+  (void)rmdir(path_.c_str());
 }
 
 std::string ScratchDir::file(const std::string& name) {
