@@ -84,6 +84,7 @@ add_library(kingpin_host STATIC
   vehicle/vehicle_frame.cpp
   vehicle/vehicle_plot.cpp
   vehicle/vehicle_pose.cpp
+  vehicle/vehicle_columns.cpp
   vehicle/vehicle_record.cpp
   vehicle/vehicle_summary.cpp
   vehicle/wheel_on_ground.cpp

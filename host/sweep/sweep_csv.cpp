@@ -6,17 +6,31 @@
 
 namespace kingpin::host {
 
+int csv_position(Column c) {
+  int n = 0;
+  for (const ColumnInfo& k : kColumns) {
+    if (!in_sweep(k)) continue;
+    ++n;
+    if (k.id == c) break;
+  }
+  return n;
+}
+
 void SweepCsvWriter::row(const SweepRecord& r) {
   if (!header_written_) {
     header_written_ = true;
     line_.clear();
-    for (size_t i = 0; i < kSweepColumns.size(); ++i) line_ += (i ? "," : "") + std::string(kSweepColumns[i]);
+    for (const ColumnInfo& c : kColumns)
+      if (in_sweep(c)) line_ += (line_.empty() ? "" : ",") + std::string(c.name);
     out_ << line_ << '\n';
   }
   line_.clear();
-  for (size_t i = 0; i < r.size(); ++i) {
-    if (i > 0) line_ += ',';
-    if (r[i]) append_csv_number(line_, *r[i]);
+  bool first = true;
+  for (const ColumnInfo& c : kColumns) {
+    if (!in_sweep(c)) continue;
+    if (!first) line_ += ',';
+    first = false;
+    if (const std::optional<double>& v = r[c.id]) append_csv_number(line_, *v);
   }
   out_ << line_ << '\n';
 }

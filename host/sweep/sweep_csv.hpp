@@ -10,6 +10,10 @@
 
 namespace kingpin::host {
 
+// Where column c (one the sweep carries) lies in the CSV: its field,
+// counting from 1.
+int csv_position(Column c);
+
 class SweepCsvWriter {
  public:
   explicit SweepCsvWriter(std::ostream& out) : out_(out) {}

@@ -5,15 +5,25 @@
 #include <utility>
 #include <vector>
 
+#include "model/column_label.hpp"
+
 namespace kingpin::host {
 namespace {
 
+// One panel: y against x, each axis labelled.
 struct PanelSpec {
-  const char* x_column;
-  const char* y_column;
-  const char* x_label;
-  const char* y_label;
+  Column x_column;
+  Column y_column;
+  std::string x_label;
+  std::string y_label;
 };
+
+// y against wheel travel.
+PanelSpec against_travel(Column y) { return {Column::travel_mm, y, "wheel travel (mm)", axis_label(info(y))}; }
+// y against the rack.
+PanelSpec against_rack(Column y) {
+  return {Column::rack_mm, y, axis_label(info(Column::rack_mm)), axis_label(info(y))};
+}
 
 constexpr size_t kPanelsPerRow = 3;
 
@@ -28,14 +38,14 @@ view::Figure SweepPlot::figure() {
   const bool rack = q.rack.present && q.rack.from != q.rack.to;
   std::vector<PanelSpec> panels;
   if (travel || !rack) {
-    panels.push_back({"travel_mm", "camber_deg", "wheel travel (mm)", "camber (deg)"});
-    panels.push_back({"travel_mm", "toe_deg", "wheel travel (mm)", "toe (deg, toe-in +)"});
-    panels.push_back({"travel_mm", "caster_deg", "wheel travel (mm)", "caster (deg)"});
+    panels.push_back(against_travel(Column::camber_deg));
+    panels.push_back(against_travel(Column::toe_deg));
+    panels.push_back(against_travel(Column::caster_deg));
   }
   if (rack) {
-    panels.push_back({"rack_mm", "steer_deg", "rack travel (mm)", "steer (deg, left +)"});
-    panels.push_back({"rack_mm", "tro_x", "rack travel (mm)", "tie-rod outer X (mm)"});
-    panels.push_back({"rack_mm", "tro_z", "rack travel (mm)", "tie-rod outer Z (mm)"});
+    panels.push_back(against_rack(Column::steer_deg));
+    panels.push_back(against_rack(Column::tro_x));
+    panels.push_back(against_rack(Column::tro_z));
   }
   data_file_.close();
   if (!data_file_) throw std::runtime_error("--plot: cannot write the plot's data to " + data_);
@@ -49,8 +59,8 @@ view::Figure SweepPlot::figure() {
     const PanelSpec& p = panels[i];
     view::Curve c;
     c.data = data_;
-    c.x_column = static_cast<int>(sweep_column(p.x_column)) + 1;
-    c.y_column = static_cast<int>(sweep_column(p.y_column)) + 1;
+    c.x_column = csv_position(p.x_column);
+    c.y_column = csv_position(p.y_column);
     f.rows.back().push_back({p.x_label, p.y_label, {c}});
   }
   return f;

@@ -6,24 +6,19 @@
 
 #include "common/column_ranges.hpp"
 #include "common/format_fixed.hpp"
+#include "model/column_label.hpp"
 #include "kinematics/characteristics.hpp"
 
 namespace kingpin::host {
 namespace {
 
-struct Quantity {
-  const char* label;
-  const char* column;
-};
-
-constexpr Quantity kQuantities[] = {
-    {"camber (deg)", "camber_deg"},      {"toe (deg)", "toe_deg"},
-    {"caster (deg)", "caster_deg"},      {"kpi (deg)", "kpi_deg"},
-    {"steer (deg)", "steer_deg"},        {"scrub (mm)", "scrub_mm"},
-    {"trail (mm)", "trail_mm"},          {"scrub, heading (mm)", "scrub_heading_mm"},
-    {"trail, heading (mm)", "trail_heading_mm"}, {"roll centre height (mm)", "rc_y"},
-    {"front-view IC x (mm)", "fvic_x"},  {"front-view IC y (mm)", "fvic_y"},
-    {"motion ratio (-)", "motion_ratio"},
+// The characteristics the summary lists, in its order; their labels and
+// units are the registry's.
+constexpr Column kQuantities[] = {
+    Column::camber_deg,       Column::toe_deg,          Column::caster_deg, Column::kpi_deg,
+    Column::steer_deg,        Column::scrub_mm,         Column::trail_mm,   Column::scrub_heading_mm,
+    Column::trail_heading_mm, Column::rc_y,             Column::fvic_x,     Column::fvic_y,
+    Column::motion_ratio,
 };
 
 // Rows at design - h, design, design + h along one input.
@@ -36,24 +31,25 @@ std::vector<SweepRecord> around_design(Engine engine, const GeometryFile& file, 
   return rows;
 }
 
-Vec3<double> point(const SweepRecord& r, size_t first) {
-  return {*r[first], *r[first + 1], *r[first + 2]};
-}
+// The point of columns x, y, z (each present).
+Vec3<double> point(const SweepRecord& r, Column x, Column y, Column z) { return {*r[x], *r[y], *r[z]}; }
 
 // The sign of the determinant of the two arms' front-view lines (any cut
 // height: the lines' directions do not depend on it); 0 when unknown.
 int front_view_turn(const Hardpoints<double>& h, const SweepRecord& r) {
-  static const size_t ubj = sweep_column("ubj_x"), lbj = sweep_column("lbj_x");
-  if (!r[ubj] || !r[lbj]) return 0;
+  if (!r[Column::ubj_x] || !r[Column::lbj_x]) return 0;
   using detail::Cut;
-  const auto upper = detail::plane_cut(h.upper_front, h.upper_rear, point(r, ubj), Cut::z, 0.0);
-  const auto lower = detail::plane_cut(h.lower_front, h.lower_rear, point(r, lbj), Cut::z, 0.0);
+  const Vec3<double> ubj = point(r, Column::ubj_x, Column::ubj_y, Column::ubj_z);
+  const Vec3<double> lbj = point(r, Column::lbj_x, Column::lbj_y, Column::lbj_z);
+  const auto upper = detail::plane_cut(h.upper_front, h.upper_rear, ubj, Cut::z, 0.0);
+  const auto lower = detail::plane_cut(h.lower_front, h.lower_rear, lbj, Cut::z, 0.0);
   const double det = upper.na * lower.nb - lower.na * upper.nb;
   return det > 0 ? 1 : det < 0 ? -1 : 0;
 }
 
 std::string pose_text(const SweepRecord& r) {
-  return "travel " + format_fixed(r[1].value_or(0.0), 2) + " mm, rack " + format_fixed(r[2].value_or(0.0), 2) + " mm";
+  return "travel " + format_fixed(r[Column::travel_mm].value_or(0.0), 2) + " mm, rack " +
+         format_fixed(r[Column::rack_mm].value_or(0.0), 2) + " mm";
 }
 
 std::string number(const std::optional<double>& v, int decimals) {
@@ -67,29 +63,29 @@ DesignPoint design_point(Engine engine, const GeometryFile& file, const SweepReq
   const Hardpoints<double>& h = file.corner.points;
   const std::vector<SweepRecord> t = around_design(engine, file, /*rack=*/false);
   p.value = t[1];
-  p.ic_at_infinity = !p.value[sweep_column("fvic_x")] && front_view_turn(h, p.value) != 0;
+  p.ic_at_infinity = !p.value[Column::fvic_x] && front_view_turn(h, p.value) != 0;
   const auto turns = [&](const std::vector<SweepRecord>& three) {
     return front_view_turn(h, three[0]) * front_view_turn(h, three[2]) < 0;
   };
   if (swept(q.travel)) {
     p.has_travel = true;
-    p.per_mm_travel = central_difference(t[0], t[2]);
+    p.per_mm_travel.values() = central_difference(t[0].values(), t[2].values());
     p.ic_at_infinity = p.ic_at_infinity || turns(t);
   }
   if (swept(q.rack)) {
     const std::vector<SweepRecord> r = around_design(engine, file, /*rack=*/true);
     p.has_rack = true;
-    p.per_mm_rack = central_difference(r[0], r[2]);
+    p.per_mm_rack.values() = central_difference(r[0].values(), r[2].values());
     p.ic_at_infinity = p.ic_at_infinity || turns(r);
   }
   return p;
 }
 
 SweepSummary::SweepSummary(const Hardpoints<double>& h, const SweepRequest& q)
-    : h_(h), line_(sweep_line_length(q)), ranges_(kSweepColumns.size()) {}
+    : h_(h), line_(sweep_line_length(q)), ranges_(kColumnCount) {}
 
 void SweepSummary::add(const SweepRecord& r) {
-  ranges_.add(r);
+  ranges_.add(r.values());
   if (rows_ % line_ == 0) previous_turn_ = 0;
   const int turn = front_view_turn(h_, r);
   if (!infinity_ && turn != 0 && previous_turn_ != 0 && turn != previous_turn_) {
@@ -98,10 +94,9 @@ void SweepSummary::add(const SweepRecord& r) {
     infinity_after_ = r;
   }
   if (turn != 0) previous_turn_ = turn;
-  static const size_t it = sweep_column("iterations"), res = sweep_column("residual_mm");
-  if (rows_ == 0) solver_rows_ = r[it].has_value();
-  worst_iterations_ = std::max(worst_iterations_, r[it].value_or(0.0));
-  worst_residual_ = std::max(worst_residual_, r[res].value_or(0.0));
+  if (rows_ == 0) solver_rows_ = r[Column::iterations].has_value();
+  worst_iterations_ = std::max(worst_iterations_, r[Column::iterations].value_or(0.0));
+  worst_residual_ = std::max(worst_residual_, r[Column::residual_mm].value_or(0.0));
   last_ = r;
   ++rows_;
 }
@@ -113,9 +108,10 @@ void SweepSummary::write(std::ostream& out, const DesignPoint& design) const {
                 "at design", design.has_travel ? "per mm travel" : "",
                 design.has_rack ? "per mm rack" : "", "min", "max");
   out << line;
-  for (const Quantity& qty : kQuantities) {
-    const size_t col = sweep_column(qty.column);
-    const bool ic = qty.column[0] == 'f';  // fvic_x, fvic_y
+  for (const Column id : kQuantities) {
+    const ColumnInfo& qty = info(id);
+    const size_t col = index_of(id);
+    const bool ic = qty.front_view_ic;
     std::string range;
     if (ic && infinity_) {
       range = "through infinity: the arms turn parallel in front view between " +
@@ -125,12 +121,11 @@ void SweepSummary::write(std::ostream& out, const DesignPoint& design) const {
     } else {
       range = std::string(12 - 3, ' ') + "n/a";
     }
-    const std::string at = design.value[col] ? number(design.value[col], 4) : "n/a";
+    const std::string at = design.value[id] ? number(design.value[id], 4) : "n/a";
     const bool slope = !(ic && design.ic_at_infinity);
-    const std::string dt =
-        design.has_travel && slope ? number(design.per_mm_travel[col], 6) : "";
-    const std::string dr = design.has_rack && slope ? number(design.per_mm_rack[col], 6) : "";
-    out << padded(qty.label, -26) << " " << padded(at, 12) << " " << padded(dt, 14) << " " << padded(dr, 14)
+    const std::string dt = design.has_travel && slope ? number(design.per_mm_travel[id], 6) : "";
+    const std::string dr = design.has_rack && slope ? number(design.per_mm_rack[id], 6) : "";
+    out << padded(summary_label(qty), -26) << " " << padded(at, 12) << " " << padded(dt, 14) << " " << padded(dr, 14)
         << " " << range << '\n';
   }
   if (solver_rows_) {

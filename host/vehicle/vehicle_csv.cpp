@@ -14,9 +14,9 @@ void write_vehicle_csv_header(std::ostream& out) {
 
 void write_vehicle_csv_row(std::ostream& out, const VehicleRecord& r) {
   std::string line;
-  for (size_t i = 0; i < r.size(); ++i) {
+  for (size_t i = 0; i < r.values().size(); ++i) {
     if (i > 0) line += ',';
-    if (r[i]) append_csv_number(line, *r[i]);
+    if (const std::optional<double>& v = r.values()[i]) append_csv_number(line, *v);
   }
   out << line << '\n';
 }

@@ -9,6 +9,7 @@
 
 #include "common/column_ranges.hpp"
 #include "common/csv_number.hpp"
+#include "model/column_label.hpp"
 
 namespace kingpin::host {
 namespace {
@@ -17,64 +18,74 @@ using Curve = PlotCurve;
 using Panel = PlotPanel;
 using Motion = PlotMotion;
 
+// Wheel k's column c; axle a's column c; their axis labels.
+VehicleColumn wheel(CornerId k, Column c) { return VehicleColumn::wheel(k, c); }
+VehicleColumn axle(Axle a, AxleColumn c) { return VehicleColumn::axle(a, c); }
+std::string axis(Column c) { return axis_label(info(c)); }
+std::string axis(AxleColumn c) { return axis_label(kAxleColumns[static_cast<size_t>(c)]); }
+
 // The panels an engineer reads for each motion.
 std::vector<Panel> heave_panels(bool rear) {
-  std::vector<Panel> p = {{"camber (deg)", {{"fl_camber_deg", "front left", false}}},
-                          {"toe (deg, toe-in +)", {{"fl_toe_deg", "front left", false}}},
-                          {"track (mm)", {{"front_track_mm", "front", false}}},
-                          {"roll centre height (mm)", {{"front_rc_height_mm", "front", false}}}};
+  std::vector<Panel> p = {
+      {axis(Column::camber_deg), {{wheel(CornerId::fl, Column::camber_deg), "front left", false}}},
+      {axis(Column::toe_deg), {{wheel(CornerId::fl, Column::toe_deg), "front left", false}}},
+      {axis(AxleColumn::track_mm), {{axle(Axle::front, AxleColumn::track_mm), "front", false}}},
+      {axis(AxleColumn::rc_height_mm), {{axle(Axle::front, AxleColumn::rc_height_mm), "front", false}}}};
   if (rear) {
-    p[0].curves.push_back({"rl_camber_deg", "rear left", false});
-    p[1].curves.push_back({"rl_toe_deg", "rear left", false});
-    p[2].curves.push_back({"rear_track_mm", "rear", false});
-    p[3].curves.push_back({"rear_rc_height_mm", "rear", false});
+    p[0].curves.push_back({wheel(CornerId::rl, Column::camber_deg), "rear left", false});
+    p[1].curves.push_back({wheel(CornerId::rl, Column::toe_deg), "rear left", false});
+    p[2].curves.push_back({axle(Axle::rear, AxleColumn::track_mm), "rear", false});
+    p[3].curves.push_back({axle(Axle::rear, AxleColumn::rc_height_mm), "rear", false});
   }
   return p;
 }
 
 std::vector<Panel> roll_panels(bool rear) {
-  Panel camber{"camber to ground (deg)", {{"fl_camber_ground_deg", "front left", false},
-                                          {"fr_camber_ground_deg", "front right", false}}};
-  Panel height{"roll centre height (mm)", {{"front_rc_height_mm", "front", false}}};
-  Panel lateral{"roll centre lateral (mm, left +)", {{"front_rc_lateral_mm", "front", false}}};
+  const Column ground = Column::camber_ground_deg;
+  Panel camber{axis(ground), {{wheel(CornerId::fl, ground), "front left", false},
+                              {wheel(CornerId::fr, ground), "front right", false}}};
+  Panel height{axis(AxleColumn::rc_height_mm), {{axle(Axle::front, AxleColumn::rc_height_mm), "front", false}}};
+  Panel lateral{axis(AxleColumn::rc_lateral_mm),
+                {{axle(Axle::front, AxleColumn::rc_lateral_mm), "front", false}}};
   if (rear) {
-    camber.curves.push_back({"rl_camber_ground_deg", "rear left", false});
-    camber.curves.push_back({"rr_camber_ground_deg", "rear right", false});
-    height.curves.push_back({"rear_rc_height_mm", "rear", false});
-    lateral.curves.push_back({"rear_rc_lateral_mm", "rear", false});
+    camber.curves.push_back({wheel(CornerId::rl, ground), "rear left", false});
+    camber.curves.push_back({wheel(CornerId::rr, ground), "rear right", false});
+    height.curves.push_back({axle(Axle::rear, AxleColumn::rc_height_mm), "rear", false});
+    lateral.curves.push_back({axle(Axle::rear, AxleColumn::rc_lateral_mm), "rear", false});
   }
   return {camber, height, lateral};
 }
 
 std::vector<Panel> pitch_panels(bool rear) {
-  Panel travel{"wheel travel (mm, bump +)", {{"fl_travel_mm", "front left", false}}};
-  Panel anti{"anti-geometry (%)", {{"front_anti_dive_pct", "front anti-dive", false},
-                                   {"front_anti_lift_pct", "front anti-lift", false}}};
-  Panel camber{"camber (deg)", {{"fl_camber_deg", "front left", false}}};
+  Panel travel{"wheel travel (mm, bump +)", {{wheel(CornerId::fl, Column::travel_mm), "front left", false}}};
+  Panel anti{"anti-geometry (%)", {{axle(Axle::front, AxleColumn::anti_dive_pct), "front anti-dive", false},
+                                   {axle(Axle::front, AxleColumn::anti_lift_pct), "front anti-lift", false}}};
+  Panel camber{axis(Column::camber_deg), {{wheel(CornerId::fl, Column::camber_deg), "front left", false}}};
   if (rear) {
-    travel.curves.push_back({"rl_travel_mm", "rear left", false});
-    anti.curves.push_back({"rear_anti_lift_pct", "rear anti-lift", false});
-    anti.curves.push_back({"rear_anti_squat_pct", "rear anti-squat", false});
-    camber.curves.push_back({"rl_camber_deg", "rear left", false});
+    travel.curves.push_back({wheel(CornerId::rl, Column::travel_mm), "rear left", false});
+    anti.curves.push_back({axle(Axle::rear, AxleColumn::anti_lift_pct), "rear anti-lift", false});
+    anti.curves.push_back({axle(Axle::rear, AxleColumn::anti_squat_pct), "rear anti-squat", false});
+    camber.curves.push_back({wheel(CornerId::rl, Column::camber_deg), "rear left", false});
   }
   return {travel, anti, camber};
 }
 
 std::vector<Panel> steer_panels(bool ackermann) {
   std::vector<Panel> p = {{"road-wheel steer (deg, left turn +)",
-                           {{"fl_steer_deg", "front left", false}, {"fr_steer_deg", "front right", true}}}};
-  if (ackermann) p.push_back({"Ackermann (%)", {{"front_ackermann_pct", "front", false}}});
+                           {{wheel(CornerId::fl, Column::steer_deg), "front left", false},
+                            {wheel(CornerId::fr, Column::steer_deg), "front right", true}}}};
+  if (ackermann)
+    p.push_back({axis(AxleColumn::ackermann_pct), {{axle(Axle::front, AxleColumn::ackermann_pct), "front", false}}});
   return p;
 }
 
 // One input of the request, as the plot names it.
 struct Input {
   const Range* range;
-  const char* column;  // its CSV column
-  const char* axis;    // its axis label
-  const char* name;    // in a phrase: "heave", "steering-wheel angle"
-  const char* unit;
+  CarColumn column;  // its CSV column, whose label and unit it is drawn with
+  const char* name;  // in a phrase: "heave", "steering-wheel angle"
   std::vector<Panel> panels;
+  const CarColumnInfo& info() const { return kCarColumns[static_cast<size_t>(column)]; }
 };
 
 std::string value_text(double v) {
@@ -87,7 +98,7 @@ std::string value_text(double v) {
 std::string range_text(const Input& in) {
   const Range& r = *in.range;
   return std::string(in.name) + " " + value_text(r.from) + (swept(r) ? " to " + value_text(r.to) : "") + " " +
-         in.unit;
+         in.info().unit;
 }
 
 std::string joined(const std::vector<const Input*>& inputs) {
@@ -102,14 +113,14 @@ void merge(std::vector<Panel>& into, const std::vector<Panel>& more) {
   for (const Panel& p : more) {
     Panel* same = nullptr;
     for (Panel& q : into)
-      if (std::string(q.y_label) == p.y_label) same = &q;
+      if (q.y_label == p.y_label) same = &q;
     if (same == nullptr) {
       into.push_back(p);
       continue;
     }
     for (const Curve& c : p.curves) {
       bool have = false;
-      for (const Curve& d : same->curves) have = have || std::string(d.column) == c.column;
+      for (const Curve& d : same->curves) have = have || d.column == c.column;
       if (!have) same->curves.push_back(c);
     }
   }
@@ -124,12 +135,11 @@ PlotPage plot_page(const VehicleRequest& q, const Car& car) {
   const bool rear = car.axle(Axle::rear).present;
   const bool steer = q.steer.present;
   std::vector<Input> inputs = {
-      {&q.heave, "heave_mm", "heave (mm, body down +)", "heave", "mm", heave_panels(rear)},
-      {&q.roll, "roll_deg", "roll (deg, right side down +)", "roll", "deg", roll_panels(rear)},
-      {&q.pitch, "pitch_deg", "pitch (deg, nose down +)", "pitch", "deg", pitch_panels(rear)},
-      {steer ? &q.steer : &q.rack, steer ? "steering_wheel_deg" : "rack_mm",
-       steer ? "steering-wheel angle (deg, left +)" : "rack travel (mm)",
-       steer ? "steering-wheel angle" : "rack", steer ? "deg" : "mm", {}}};
+      {&q.heave, CarColumn::heave_mm, "heave", heave_panels(rear)},
+      {&q.roll, CarColumn::roll_deg, "roll", roll_panels(rear)},
+      {&q.pitch, CarColumn::pitch_deg, "pitch", pitch_panels(rear)},
+      {steer ? &q.steer : &q.rack, steer ? CarColumn::steering_wheel_deg : CarColumn::rack_mm,
+       steer ? "steering-wheel angle" : "rack", {}}};
   std::vector<const Input*> moving, fixed;
   for (const Input& in : inputs) {
     if (swept(*in.range)) moving.push_back(&in);
@@ -147,12 +157,12 @@ PlotPage plot_page(const VehicleRequest& q, const Car& car) {
     // One path: everything against it (against the first input that moves,
     // all of them being linear in the step), the page naming what moves.
     page.subtitle = joined(moving) + " together on one path";
-    Motion m{moving[0]->column, std::string(moving[0]->axis) + ", on that path", {}};
+    Motion m{moving[0]->column, axis_label(moving[0]->info()) + ", on that path", {}};
     for (const Input* in : moving) merge(m.panels, in->panels);
     rows.push_back(m);
   } else {
     if (moving.size() > 1) page.subtitle = "every combination of " + joined(moving) + " (grid)";
-    for (const Input* in : moving) rows.push_back({in->column, in->axis, in->panels});
+    for (const Input* in : moving) rows.push_back({in->column, axis_label(in->info()), in->panels});
   }
   if (!fixed.empty()) page.subtitle += (page.subtitle.empty() ? "at " : ", at ") + joined(fixed);
   // Long rows wrapped.
@@ -174,7 +184,7 @@ void keep_drawable(std::vector<Motion>& motions, const ColumnRanges& ranges) {
     for (Panel& p : m.panels) {
       std::vector<Curve> kept;
       for (const Curve& c : p.curves)
-        if (ranges.any(vehicle_column(c.column))) kept.push_back(c);
+        if (ranges.any(c.column.index())) kept.push_back(c);
       p.curves = kept;
     }
     std::vector<Panel> panels;
@@ -189,13 +199,13 @@ void keep_drawable(std::vector<Motion>& motions, const ColumnRanges& ranges) {
 VehiclePlot::VehiclePlot(std::string title, const Car& car, const VehicleRequest& q)
     : title_(std::move(title)),
       grid_(q.grid),
-      ranges_(vehicle_columns().size()) {
+      ranges_(kVehicleColumnCount) {
   const PlotPage page = plot_page(q, car);
   motions_ = page.rows;
   if (!page.subtitle.empty()) title_ += ": " + page.subtitle;
   // The data file holds only the columns drawn, each once.
-  const auto use = [this](const char* name) {
-    const size_t c = vehicle_column(name);
+  const auto use = [this](VehicleColumn column) {
+    const size_t c = column.index();
     for (size_t k : data_columns_)
       if (k == c) return;
     data_columns_.push_back(c);
@@ -214,14 +224,14 @@ void VehiclePlot::add(const VehicleRecord& row) {
   std::string line;
   for (size_t i = 0; i < data_columns_.size(); ++i) {
     if (i > 0) line += ',';
-    if (const std::optional<double>& v = row[data_columns_[i]]) append_csv_number(line, *v);
+    if (const std::optional<double>& v = row.values()[data_columns_[i]]) append_csv_number(line, *v);
   }
   csv_ << line << '\n';
-  ranges_.add(row);
+  ranges_.add(row.values());
 }
 
-size_t VehiclePlot::data_column(const char* name) const {
-  const size_t c = vehicle_column(name);
+size_t VehiclePlot::data_column(VehicleColumn column) const {
+  const size_t c = column.index();
   for (size_t i = 0; i < data_columns_.size(); ++i)
     if (data_columns_[i] == c) return i + 1;  // gnuplot counts from 1
   std::abort();                               // every name drawn was put in

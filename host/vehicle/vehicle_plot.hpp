@@ -24,6 +24,7 @@
 #include "view/figure.hpp"
 
 #include "vehicle/car.hpp"
+#include "vehicle/vehicle_columns.hpp"
 #include "vehicle/vehicle_record.hpp"
 #include "vehicle/vehicle_sweep.hpp"
 
@@ -33,16 +34,16 @@ namespace kingpin::host {
 // the rows are solved (none kept in memory), drawn at the end.
 // What a plot draws: per motion swept, panels of curves against it.
 struct PlotCurve {
-  const char* column;
+  VehicleColumn column;
   const char* title;
   bool negate;  // a right wheel's steer, counted left turn +
 };
 struct PlotPanel {
-  const char* y_label;
+  std::string y_label;
   std::vector<PlotCurve> curves;
 };
 struct PlotMotion {
-  const char* x_column;
+  VehicleColumn x_column;
   std::string x_label;
   std::vector<PlotPanel> panels;
 };
@@ -68,7 +69,7 @@ class VehiclePlot {
   bool grid_;
   std::vector<PlotMotion> motions_;
   std::vector<size_t> data_columns_;  // the vehicle columns in the data file, in order
-  size_t data_column(const char* name) const;
+  size_t data_column(VehicleColumn c) const;
   ScratchDir dir_;
   std::string data_;
   std::ofstream csv_;

@@ -1,5 +1,7 @@
 #include "support/vehicle_cars.hpp"
 
+#include <stdexcept>
+
 #include "support/test_geometries.hpp"
 #include "vehicle/car_file.hpp"
 
@@ -40,7 +42,10 @@ std::vector<kingpin::host::VehicleRecord> run(const kingpin::host::Car& car,
 }
 
 const std::optional<double>& at(const kingpin::host::VehicleRecord& r, const std::string& column) {
-  return r[kingpin::host::vehicle_column(column)];
+  const std::vector<std::string>& names = kingpin::host::vehicle_columns();
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == column) return r.values()[i];
+  throw std::invalid_argument("no vehicle column " + column);
 }
 
 }  // namespace vehicle_cars

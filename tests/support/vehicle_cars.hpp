@@ -28,7 +28,7 @@ kingpin::host::Car parse(const std::string& text);
 std::vector<kingpin::host::VehicleRecord> run(const kingpin::host::Car& car,
                                               const kingpin::host::VehicleRequest& q);
 
-// A column of a record by name.
+// A column of a record by name (std::invalid_argument when there is none).
 const std::optional<double>& at(const kingpin::host::VehicleRecord& r, const std::string& column);
 
 }  // namespace vehicle_cars

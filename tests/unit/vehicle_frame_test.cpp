@@ -32,9 +32,11 @@ std::vector<VehicleRecord> rows_in(const vehicle_text::Frame& frame) {
 bool same_bits(const std::vector<VehicleRecord>& a, const std::vector<VehicleRecord>& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i)
-    for (size_t c = 0; c < a[i].size(); ++c) {
-      if (a[i][c].has_value() != b[i][c].has_value()) return false;
-      if (a[i][c] && std::memcmp(&*a[i][c], &*b[i][c], sizeof(double)) != 0) return false;
+    for (size_t c = 0; c < a[i].values().size(); ++c) {
+      const std::optional<double>& x = a[i].values()[c];
+      const std::optional<double>& y = b[i].values()[c];
+      if (x.has_value() != y.has_value()) return false;
+      if (x && std::memcmp(&*x, &*y, sizeof(double)) != 0) return false;
     }
   return true;
 }
@@ -74,10 +76,12 @@ TEST(VehicleFrame, GroundAnywhereOnTheUpAxis) {
     const std::vector<VehicleRecord> other = rows_in(f);
     CHECK(other.size() == iso.size());
     for (size_t i = 0; i < iso.size(); ++i)
-      for (size_t c = 0; c < iso[i].size(); ++c) {
-        CHECK(iso[i][c].has_value() == other[i][c].has_value());
-        if (iso[i][c] && kingpin::host::vehicle_columns()[c].find("iterations") == std::string::npos)
-          DOUBLES_EQUAL(*iso[i][c], *other[i][c], 1e-9 * (1.0 + std::fabs(*iso[i][c])));
+      for (size_t c = 0; c < iso[i].values().size(); ++c) {
+        const std::optional<double>& x = iso[i].values()[c];
+        const std::optional<double>& y = other[i].values()[c];
+        CHECK(x.has_value() == y.has_value());
+        if (x && kingpin::host::vehicle_columns()[c].find("iterations") == std::string::npos)
+          DOUBLES_EQUAL(*x, *y, 1e-9 * (1.0 + std::fabs(*x)));
       }
   }
 }

@@ -78,7 +78,7 @@ TEST(VehicleMirror, ExplicitlyMirroredRightGivesTheSameBits) {
   const std::vector<VehicleRecord> b = vehicle_cars::run(explicit_right, q);
   CHECK(a.size() == b.size());
   for (size_t i = 0; i < a.size(); ++i)
-    for (size_t c = 0; c < a[i].size(); ++c) CHECK(bits_equal(a[i][c], b[i][c]));
+    for (size_t c = 0; c < a[i].values().size(); ++c) CHECK(bits_equal(a[i].values()[c], b[i].values()[c]));
 }
 
 // Roll one way and the other: each left wheel's row is the right wheel's of

@@ -32,15 +32,17 @@ constexpr const char* kPrefixes[] = {"fl_", "fr_", "rl_", "rr_"};
 // The sweep's column `name` of corner `prefix` equals the sweep record's.
 void check_corner_equals_sweep(const VehicleRecord& v, const char* prefix,
                                const kingpin::host::SweepRecord& s, double tolerance) {
-  for (size_t c = 1; c < kingpin::host::kSweepColumns.size(); ++c) {
-    const std::string name = kingpin::host::kSweepColumns[c];
+  for (const kingpin::host::ColumnInfo& c : kingpin::host::kColumns) {
+    if (!in_sweep(c) || !in_wheel(c)) continue;  // step; camber to the ground
+    const std::string name = c.name;
     const std::optional<double>& got = at(v, prefix + name);
-    CHECK_TEXT(got.has_value() == s[c].has_value(), (prefix + name).c_str());
+    const std::optional<double>& want = s[c.id];
+    CHECK_TEXT(got.has_value() == want.has_value(), (prefix + name).c_str());
     if (!got) continue;
     if (tolerance == 0.0)
-      CHECK_TEXT(std::memcmp(&*got, &*s[c], sizeof(double)) == 0, (prefix + name).c_str());
+      CHECK_TEXT(std::memcmp(&*got, &*want, sizeof(double)) == 0, (prefix + name).c_str());
     else
-      DOUBLES_EQUAL(*s[c], *got, tolerance);
+      DOUBLES_EQUAL(*want, *got, tolerance);
   }
 }
 
@@ -93,7 +95,7 @@ TEST(VehicleMotion, ZeroRollAndPitchIsTheDesign) {
   for (int k = 0; k < 4; ++k) {
     const kingpin::Linkage<double>& l = car.corner(static_cast<CornerId>(k)).linkage;
     const kingpin::host::SweepRecord design = kingpin::host::corner_record(
-        0, {0.0, 0.0}, kingpin::characteristics(l, kingpin::design_pose(l), {0.0, 0.0}), 0);
+        {0, {0.0, 0.0}, kingpin::characteristics(l, kingpin::design_pose(l), {0.0, 0.0}), 0, std::nullopt});
     for (const VehicleRecord& r : rows) check_corner_equals_sweep(r, kPrefixes[k], design, 0.0);
   }
   // A symmetric axle's roll centre lies on the centre plane, where the
