@@ -169,11 +169,13 @@ void Module::answer(int corner, bool sensor_ok, uint64_t now) {
   const bool rack_stale = uses_rack(corner) && !is_fresh(rack_, now);
   const bool valid = sensor_ok && c.has_last && !rack_stale;
   const tables::Estimate& e = c.last;
-  const can::AlignmentOut a = {e.value[tables::kCamber], e.value[tables::kToe],
-                               e.value[tables::kCaster], valid, !sensor_ok,
+  using tables::index_of;
+  using tables::Quantity;
+  const can::AlignmentOut a = {e.value[index_of(Quantity::camber)], e.value[index_of(Quantity::toe)],
+                               e.value[index_of(Quantity::caster)], valid, !sensor_ok,
                                sensor_ok && (e.travel_clamped || e.rack_clamped), rack_stale};
-  const can::SteeringAxisOut s = {e.value[tables::kKpi], e.value[tables::kScrub],
-                                  e.value[tables::kTrail], valid};
+  const can::SteeringAxisOut s = {e.value[index_of(Quantity::kpi)], e.value[index_of(Quantity::scrub)],
+                                  e.value[index_of(Quantity::trail)], valid};
   send(can::encode_alignment(static_cast<can::Corner>(corner), a, c.alignment_counter));
   send(can::encode_steering_axis(static_cast<can::Corner>(corner), s, c.steering_counter));
   c.alignment_counter = static_cast<uint8_t>((c.alignment_counter + 1) & 0x0Fu);
@@ -263,8 +265,8 @@ void Module::send_road(uint64_t now) {
     k.place = vehicle_->corner[i];
     k.travel = tables::wheel_travel(*c.tables, c.reading, c.rack, beyond);
     tables::contact_point(*c.tables, k.travel, c.rack, k.contact);
-    k.camber_deg = c.last.value[tables::kCamber];
-    k.toe_deg = c.last.value[tables::kToe];
+    k.camber_deg = c.last.value[tables::index_of(tables::Quantity::camber)];
+    k.toe_deg = c.last.value[tables::index_of(tables::Quantity::toe)];
   }
   const RoadPose<Fixed> p = all ? road_pose(w, vehicle_->axle_spacing) : RoadPose<Fixed>{};
   valid = valid && all;

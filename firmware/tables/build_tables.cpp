@@ -36,9 +36,12 @@ bool to_contact(Fixed v, Fixed less, int16_t& out) {
 Fixed from_table(int32_t v) { return Fixed::from_raw(int64_t{v} * (int64_t{1} << kShift)); }
 
 void values_of(const Alignment<Fixed>& a, Fixed (&v)[kQuantities]) {
-  const Fixed all[kQuantities] = {a.camber_deg, a.toe_deg,  a.caster_deg,
-                                  a.kpi_deg,    a.scrub_mm, a.trail_mm};
-  for (int q = 0; q < kQuantities; ++q) v[q] = all[q];
+  v[index_of(Quantity::camber)] = a.camber_deg;
+  v[index_of(Quantity::toe)] = a.toe_deg;
+  v[index_of(Quantity::caster)] = a.caster_deg;
+  v[index_of(Quantity::kpi)] = a.kpi_deg;
+  v[index_of(Quantity::scrub)] = a.scrub_mm;
+  v[index_of(Quantity::trail)] = a.trail_mm;
 }
 
 // The last points solved along one line of a grid (the spine, or one pass
@@ -171,9 +174,12 @@ struct Grid {
 void slopes_of(const Linkage<Fixed>& k, const Pose<Fixed>& p, const Pose<Fixed>& rate,
                Fixed (&out)[kQuantities]) {
   const AlignmentRate<Fixed> r = alignment_rate(k, p, rate);
-  const Fixed all[kQuantities] = {r.camber_deg, r.toe_deg,  r.caster_deg,
-                                  r.kpi_deg,    r.scrub_mm, r.trail_mm};
-  for (int q = 0; q < kQuantities; ++q) out[q] = all[q];
+  out[index_of(Quantity::camber)] = r.camber_deg;
+  out[index_of(Quantity::toe)] = r.toe_deg;
+  out[index_of(Quantity::caster)] = r.caster_deg;
+  out[index_of(Quantity::kpi)] = r.kpi_deg;
+  out[index_of(Quantity::scrub)] = r.scrub_mm;
+  out[index_of(Quantity::trail)] = r.trail_mm;
 }
 
 // Pass 1: stores each node's values, and at the domain's edges the slopes
@@ -447,7 +453,7 @@ struct CheckVisit {
         acc.travel[q] = at.travel;
         acc.rack[q] = at.rack;
       }
-      const int per_unit = q == kScrub || q == kTrail ? kLengthBudgetPerMm : kAngleBudgetPerDegree;
+      const int per_unit = is_length(quantity_at(q)) ? kLengthBudgetPerMm : kAngleBudgetPerDegree;
       const Fixed share = error * Fixed::from_int(per_unit);
       if (share > worst_share) {
         worst_share = share;

@@ -33,14 +33,26 @@ constexpr int kTravelCoefficients = kTravelIntervals + 3;  // B-spline coefficie
 constexpr int kRackCoefficients = kRackIntervals + 3;
 constexpr int kValueFractionBits = 16;
 
-enum Quantity : int { kCamber, kToe, kCaster, kKpi, kScrub, kTrail, kQuantities };
+// The tabled quantities, in the order of every per-quantity array here
+// (Estimate::value, CornerTables::coefficients, Accuracy's). The host's
+// column registry (host/model/characteristic.hpp) maps each to its column.
+enum class Quantity : uint8_t { camber, toe, caster, kpi, scrub, trail };
+constexpr int kQuantities = 6;
+
+// Quantity q's index into the per-quantity arrays.
+constexpr int index_of(Quantity q) { return static_cast<int>(q); }
+// The quantity at index i (0 <= i < kQuantities).
+constexpr Quantity quantity_at(int i) { return static_cast<Quantity>(i); }
+// Whether q is a length (mm; scrub, trail) rather than an angle (deg).
+constexpr bool is_length(Quantity q) { return q == Quantity::scrub || q == Quantity::trail; }
 
 // The accuracy budget against the exact solver: 0.005 deg for the angles,
 // 0.05 mm for scrub and trail.
 constexpr int kAngleBudgetPerDegree = 200;  // budget = 1/200 deg
 constexpr int kLengthBudgetPerMm = 20;      // budget = 1/20 mm
-constexpr Fixed budget_of(int q) {
-  return Fixed::from_ratio(1, q == kScrub || q == kTrail ? kLengthBudgetPerMm : kAngleBudgetPerDegree);
+// Quantity q's budget, in its unit.
+constexpr Fixed budget_of(Quantity q) {
+  return Fixed::from_ratio(1, is_length(q) ? kLengthBudgetPerMm : kAngleBudgetPerDegree);
 }
 
 // What the corner's travel sensor measures (the RideHeight frame's Travel

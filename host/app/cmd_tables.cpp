@@ -118,7 +118,7 @@ void run(const TablesOptions& o) {
               a.points);
   for (int q = 0; q < tables::kQuantities; ++q)
     print_worst(kTableQuantityNames[q], kTableQuantityUnits[q], to_double(a.error[q]), to_double(a.travel[q]),
-                to_double(a.rack[q]), to_double(tables::budget_of(q)));
+                to_double(a.rack[q]), to_double(tables::budget_of(tables::quantity_at(q))));
   if (d.input == tables::TravelInput::damper)
     std::printf("  and from the damper's exact length at %d of them: wheel travel off by at most "
                 "%.2e mm\n", a.damper_points, to_double(a.damper_travel_error));
@@ -127,7 +127,7 @@ void run(const TablesOptions& o) {
   for (int q = 0; q < tables::kQuantities; ++q) {
     const WorstError& w = r.dense.worst[q];
     print_worst(kTableQuantityNames[q], kTableQuantityUnits[q], w.error, w.travel, w.rack,
-                to_double(tables::budget_of(q)));
+                to_double(tables::budget_of(tables::quantity_at(q))));
   }
   if (d.input == tables::TravelInput::damper)
     std::printf("  and from the damper's exact length at %d of them: wheel travel off by at most "

@@ -14,9 +14,9 @@ namespace {
 
 const char* const kNames[tables::kQuantities] = {"camber", "toe", "caster", "kpi", "scrub", "trail"};
 
-bool is_length(int q) { return q == tables::kScrub || q == tables::kTrail; }
+bool is_length(int q) { return tables::is_length(tables::quantity_at(q)); }
 
-double budget(int q) { return to_double(tables::budget_of(q)); }
+double budget(int q) { return to_double(tables::budget_of(tables::quantity_at(q))); }
 
 std::string worst_of(int q, double error, double travel, double rack, const char* check) {
   char buf[200];

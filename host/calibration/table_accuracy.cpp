@@ -14,15 +14,15 @@ namespace kingpin::host {
 int TableAccuracy::worst_quantity() const {
   int w = 0;
   for (int q = 1; q < tables::kQuantities; ++q)
-    if (worst[q].error / to_double(tables::budget_of(q)) >
-        worst[w].error / to_double(tables::budget_of(w)))
+    if (worst[q].error / to_double(tables::budget_of(tables::quantity_at(q))) >
+        worst[w].error / to_double(tables::budget_of(tables::quantity_at(w))))
       w = q;
   return w;
 }
 
 double TableAccuracy::worst_share() const {
   const int q = worst_quantity();
-  return worst[q].error / to_double(tables::budget_of(q));
+  return worst[q].error / to_double(tables::budget_of(tables::quantity_at(q)));
 }
 
 namespace {

@@ -17,6 +17,7 @@
 #include "common/math_double.hpp"
 #include "kinematics/characteristics.hpp"
 #include "kinematics/linkage.hpp"
+#include "tables/corner_tables.hpp"
 
 namespace kingpin::host {
 
@@ -50,7 +51,7 @@ struct CornerSample {
 
 using ColumnGetter = std::optional<double> (*)(const CornerSample&);
 
-// The table engine's quantities (tables::Quantity), by their index there.
+// A column the tables do not hold (ColumnInfo::tabled).
 inline constexpr int kNotTabled = -1;
 
 struct ColumnInfo {
@@ -61,7 +62,7 @@ struct ColumnInfo {
   const char* sense;  // the sign convention a plot axis adds, or nullptr
   Scope scope;
   bool front_view_ic;  // a coordinate of the front-view instant centre
-  int tabled;          // its tables::Quantity index, or kNotTabled
+  int tabled;          // its tables::Quantity's index_of(), or kNotTabled
   ExactRate rate;
   ColumnGetter get;
 };
@@ -72,6 +73,12 @@ using S = CornerSample;
 using V = std::optional<double>;
 constexpr V maybe(bool present, double v) { return present ? V(v) : std::nullopt; }
 constexpr Scope B = Scope::both;
+constexpr int kTabledCamber = tables::index_of(tables::Quantity::camber);
+constexpr int kTabledToe = tables::index_of(tables::Quantity::toe);
+constexpr int kTabledCaster = tables::index_of(tables::Quantity::caster);
+constexpr int kTabledKpi = tables::index_of(tables::Quantity::kpi);
+constexpr int kTabledScrub = tables::index_of(tables::Quantity::scrub);
+constexpr int kTabledTrail = tables::index_of(tables::Quantity::trail);
 constexpr ExactRate kNone = ExactRate::none, kAlign = ExactRate::alignment,
                     kPose = ExactRate::pose, kTravel = ExactRate::travel;
 
@@ -84,21 +91,21 @@ inline constexpr ColumnInfo kColumns[] = {
      kNone, KP_GET(s.target.travel)},
     {Column::rack_mm, "rack_mm", "rack travel", "mm", nullptr, B, false, kNotTabled,
      kNone, KP_GET(s.target.rack)},
-    {Column::camber_deg, "camber_deg", "camber", "deg", nullptr, B, false, 0,
+    {Column::camber_deg, "camber_deg", "camber", "deg", nullptr, B, false, kTabledCamber,
      kAlign, KP_GET(s.c.camber_deg)},
     {Column::camber_ground_deg, "camber_ground_deg", "camber to ground", "deg", nullptr, Scope::wheel,
      false, kNotTabled, kNone, KP_GET(s.camber_ground_deg)},
-    {Column::toe_deg, "toe_deg", "toe", "deg", "toe-in +", B, false, 1,
+    {Column::toe_deg, "toe_deg", "toe", "deg", "toe-in +", B, false, kTabledToe,
      kAlign, KP_GET(s.c.toe_deg)},
-    {Column::caster_deg, "caster_deg", "caster", "deg", nullptr, B, false, 2,
+    {Column::caster_deg, "caster_deg", "caster", "deg", nullptr, B, false, kTabledCaster,
      kAlign, KP_GET(s.c.caster_deg)},
-    {Column::kpi_deg, "kpi_deg", "kpi", "deg", nullptr, B, false, 3,
+    {Column::kpi_deg, "kpi_deg", "kpi", "deg", nullptr, B, false, kTabledKpi,
      kAlign, KP_GET(s.c.kpi_deg)},
     {Column::steer_deg, "steer_deg", "steer", "deg", "left +", B, false, kNotTabled,
      kAlign, KP_GET(s.c.steer_deg)},
-    {Column::scrub_mm, "scrub_mm", "scrub", "mm", nullptr, B, false, 4,
+    {Column::scrub_mm, "scrub_mm", "scrub", "mm", nullptr, B, false, kTabledScrub,
      kAlign, KP_GET(s.c.scrub_mm)},
-    {Column::trail_mm, "trail_mm", "trail", "mm", nullptr, B, false, 5,
+    {Column::trail_mm, "trail_mm", "trail", "mm", nullptr, B, false, kTabledTrail,
      kAlign, KP_GET(s.c.trail_mm)},
     {Column::ubj_x, "ubj_x", "upper ball joint X", "mm", nullptr, B, false, kNotTabled,
      kPose, KP_GET(s.c.ubj.x)},

@@ -123,12 +123,14 @@ void check_carries_estimate(const Answer& x, const kingpin::tables::CornerTables
   const kingpin::fixed::Fixed travel = from_centi(travel_raw);
   const kingpin::fixed::Fixed rack = from_centi(rack_raw);
   const kingpin::tables::Estimate e = kingpin::tables::estimate(t, travel, rack);
-  LONGS_EQUAL_TEXT(to_steps(e.value[kingpin::tables::kCamber], 1, 1000), x.a.camber_raw, what.c_str());
-  LONGS_EQUAL_TEXT(to_steps(e.value[kingpin::tables::kToe], 2, 1000), x.a.toe_raw, what.c_str());
-  LONGS_EQUAL_TEXT(to_steps(e.value[kingpin::tables::kCaster], 1, 1000), x.a.caster_raw, what.c_str());
-  LONGS_EQUAL_TEXT(to_steps(e.value[kingpin::tables::kKpi], 1, 1000), x.s.kpi_raw, what.c_str());
-  LONGS_EQUAL_TEXT(to_steps(e.value[kingpin::tables::kScrub], 1, 100), x.s.scrub_raw, what.c_str());
-  LONGS_EQUAL_TEXT(to_steps(e.value[kingpin::tables::kTrail], 1, 100), x.s.trail_raw, what.c_str());
+  using kingpin::tables::index_of;
+  using kingpin::tables::Quantity;
+  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::camber)], 1, 1000), x.a.camber_raw, what.c_str());
+  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::toe)], 2, 1000), x.a.toe_raw, what.c_str());
+  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::caster)], 1, 1000), x.a.caster_raw, what.c_str());
+  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::kpi)], 1, 1000), x.s.kpi_raw, what.c_str());
+  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::scrub)], 1, 100), x.s.scrub_raw, what.c_str());
+  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::trail)], 1, 100), x.s.trail_raw, what.c_str());
   CHECK_TEXT(x.a.clamped == (e.travel_clamped || e.rack_clamped), what.c_str());
 }
 

@@ -49,7 +49,7 @@ constexpr double kNodeAngleTol = 3 * kQ16Half + 2e-5;
 constexpr double kNodeLenTol = 3 * kQ16Half + 1e-4;
 
 const char* const kNames[tables::kQuantities] = {"camber", "toe", "caster", "KPI", "scrub", "trail"};
-bool is_length(int q) { return q == tables::kScrub || q == tables::kTrail; }
+bool is_length(int q) { return tables::is_length(tables::quantity_at(q)); }
 
 Linkage<Fixed> fixed_linkage(const CornerGeometry<double>& g) {
   Linkage<Fixed> k{};
@@ -728,10 +728,11 @@ TEST(Tables, DomainNearTheFoldIsOverBudget) {
   d.rack_min = to_fixed(-24.0);
   const tables::BuildResult r = tables::build_tables(k, d, t);
   LONGS_EQUAL(static_cast<int>(tables::BuildStatus::over_budget), static_cast<int>(r.status));
-  LONGS_EQUAL(tables::kToe, r.accuracy.worst);
-  const double err = to_double(r.accuracy.error[tables::kToe]);
-  const double at_travel = to_double(r.accuracy.travel[tables::kToe]);
-  const double at_rack = to_double(r.accuracy.rack[tables::kToe]);
+  const int toe = tables::index_of(tables::Quantity::toe);
+  LONGS_EQUAL(toe, r.accuracy.worst);
+  const double err = to_double(r.accuracy.error[toe]);
+  const double at_travel = to_double(r.accuracy.travel[toe]);
+  const double at_rack = to_double(r.accuracy.rack[toe]);
   CHECK(err > kAngleTol);
   CHECK(at_rack < -22.0);  // in the last cell before the fold
   CHECK(t.budget_use_permille > 1000);
@@ -740,7 +741,7 @@ TEST(Tables, DomainNearTheFoldIsOverBudget) {
   double v[tables::kQuantities];
   exact.values(at_travel, at_rack, v);
   const tables::Estimate e = tables::estimate(t, to_fixed(at_travel), to_fixed(at_rack));
-  const double measured = fabs(to_double(e.value[tables::kToe]) - v[tables::kToe]);
+  const double measured = fabs(to_double(e.value[toe]) - v[toe]);
   DOUBLES_EQUAL(measured, err, 1e-5);
   char buf[160];
   snprintf(buf, sizeof buf, "rack to -24 mm: toe off by %.3g deg at travel %.2f, rack %.2f", err,
