@@ -196,7 +196,7 @@ constexpr bool in_order() {
 static_assert(detail_columns::in_order(), "kColumns must list every Column in enum order");
 static_assert(index_of(Column::trail_heading_mm) + 1 == kColumnCount, "a Column without a row");
 
-// Whether the sweep's rows, and each vehicle wheel's, carry column i.
+// Whether the sweep's rows, and each vehicle wheel's, carry column c.
 constexpr bool in_sweep(const ColumnInfo& c) { return c.scope != Scope::wheel; }
 constexpr bool in_wheel(const ColumnInfo& c) { return c.scope != Scope::sweep; }
 
