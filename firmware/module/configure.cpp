@@ -38,6 +38,7 @@ ConfigureResult configure(const CornerGeometry<fixed::Fixed>& geometry,
     case tables::BuildStatus::damper_not_monotonic:
       r.status = ConfigureStatus::damper_not_monotonic;
       break;
+    case tables::BuildStatus::no_damper: r.status = ConfigureStatus::no_damper; break;
   }
   return r;
 }

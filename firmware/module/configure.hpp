@@ -24,6 +24,7 @@ enum class ConfigureStatus : uint8_t {
                  // for the worst error and where (do not use them)
   damper_not_monotonic,  // a damper sensor whose length does not track the
                  // travel one way over the domain (tables::kMinDamperRatePerMille)
+  no_damper,     // a damper sensor on a geometry without a damper
 };
 
 struct ConfigureResult {

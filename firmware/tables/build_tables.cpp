@@ -266,25 +266,34 @@ constexpr SplineSolve<kDamperRackIntervals> kDamperRackSolve = spline_solve<kDam
 
 // One line of coefficients in place, `stride` apart: on entry slot 0 holds
 // s0, slots 1..N+1 the values, slot N+2 sN; on return the N+3 B-spline
-// coefficients. False when one does not fit Q15.16.
+// coefficients, and -1. When one does not fit Q15.16: the first such slot
+// (N + 2, then 0 .. N + 1), its node's value (node_of()) still in the line.
 template <int N>
-bool spline_line(int32_t* line, int stride, const SplineSolve<N>& solve) {
+int spline_line(int32_t* line, int stride, const SplineSolve<N>& solve) {
   auto at = [&](int slot) -> int32_t& { return line[static_cast<ptrdiff_t>(slot) * stride]; };
   const Fixed six = Fixed::from_int(6);
   const Fixed s0 = from_table(at(0)), sn = from_table(at(N + 2));
-  Fixed d[static_cast<unsigned>(N + 1)];
+  Fixed c[static_cast<unsigned>(N + 3)];  // slot k's coefficient; c[i + 1] the system's i
   for (int i = 0; i <= N; ++i) {
     Fixed rhs = six * from_table(at(i + 1));
     if (i == 0) rhs = rhs + (s0 + s0);
     if (i == N) rhs = rhs - (sn + sn);
-    if (i > 0) rhs = rhs - Fixed::from_int(i == N ? 2 : 1) * d[i - 1];
-    d[i] = rhs * solve.inverse_pivot[i];
+    if (i > 0) rhs = rhs - Fixed::from_int(i == N ? 2 : 1) * c[i];
+    c[i + 1] = rhs * solve.inverse_pivot[i];
   }
-  for (int i = N - 1; i >= 0; --i) d[i] = d[i] - solve.upper[i] * d[i + 1];
-  bool fits = to_table(d[1] - (s0 + s0), at(0)) && to_table(d[N - 1] + (sn + sn), at(N + 2));
-  for (int i = 0; i <= N; ++i) fits = fits && to_table(d[i], at(i + 1));
-  return fits;
+  for (int i = N - 1; i >= 0; --i) c[i + 1] = c[i + 1] - solve.upper[i] * c[i + 2];
+  c[0] = c[2] - (s0 + s0);
+  c[N + 2] = c[N] + (sn + sn);
+  for (int k = 0; k <= N + 2; ++k) {  // N + 2, then 0 .. N + 1
+    const int slot = k == 0 ? N + 2 : k - 1;
+    if (!to_table(c[slot], at(slot))) return slot;
+  }
+  return -1;
 }
+
+// The node a coefficient slot of a line of N intervals belongs to (slot
+// k: node k - 1), the two beyond the ends to the end nodes.
+int node_of(int slot, int n) { return slot < 1 ? 0 : (slot > n + 1 ? n : slot - 1); }
 
 // A slope times the spacing from four equally spaced values y0, y1, y2,
 // y3 (stride apart), y0 at the end: the one-sided third-order difference
@@ -316,7 +325,7 @@ bool solve_coefficients(CornerTables& t) {
   for (int q = 0; q < kQuantities; ++q) {
     int32_t(&c)[kRackCoefficients][kTravelCoefficients] = t.coefficients[q];
     if (!t.domain.steered) {  // one row, then every row alike
-      if (!spline_line(c[1], 1, kTravelSolve)) return false;
+      if (spline_line(c[1], 1, kTravelSolve) >= 0) return false;
       for (int j = 0; j < kRackCoefficients; ++j)
         if (j != 1)
           for (int i = 0; i < kTravelCoefficients; ++i) c[j][i] = c[1][i];
@@ -324,9 +333,9 @@ bool solve_coefficients(CornerTables& t) {
     }
     corner_slopes(c);
     for (int j = 0; j < kRackCoefficients; ++j)
-      if (!spline_line(c[j], 1, kTravelSolve)) return false;
+      if (spline_line(c[j], 1, kTravelSolve) >= 0) return false;
     for (int i = 0; i < kTravelCoefficients; ++i)
-      if (!spline_line(&c[0][i], kTravelCoefficients, kRackSolve)) return false;
+      if (spline_line(&c[0][i], kTravelCoefficients, kRackSolve) >= 0) return false;
   }
   return true;
 }
@@ -334,38 +343,58 @@ bool solve_coefficients(CornerTables& t) {
 // A fraction in [0, 1] as spline_point() takes it (Q30).
 uint32_t q30(Fixed f) { return static_cast<uint32_t>(f.raw() << (30 - Fixed::kFractionBits)); }
 
-// Pass 3 (a damper sensor): the damper table from the length changes pass 1
-// stored. False when the lengths are not monotonic as required.
-bool solve_damper(CornerTables& t) {
+// The value of a line of B-spline coefficients at its node m.
+Fixed node_value(const int32_t* c, int m) {
+  return (from_table(c[m]) + Fixed::from_int(4) * from_table(c[m + 1]) + from_table(c[m + 2])) /
+         Fixed::from_int(6);
+}
+
+}  // namespace
+
+BuildStatus solve_damper(CornerTables& t, Target<Fixed>& failed) {
   DamperTable& d = t.damper;
   const int rows = t.domain.steered ? kDamperRackIntervals + 1 : 1;
   constexpr int n = kTravelIntervals;
+  // Row r lies on rack node 2 (r - 1).
+  auto rack_of = [&](int r) { return t.domain.steered ? node_rack(t, 2 * (r - 1)) : Fixed(); };
   // The length along travel, per rack line: spline, then check it rises
   // (or falls) at kMinDamperRatePerMille or more everywhere: the spline's
   // derivative is a quadratic B-spline of the coefficients' differences
-  // over the spacing, so a bound on every difference bounds it.
+  // over the spacing, so a bound on every difference bounds it. The
+  // difference of coefficients i and i + 1 belongs to the middle of cell
+  // i - 1: named by the node it starts at (the end ones, by the edges).
   const Fixed min_step = Fixed::from_ratio(kMinDamperRatePerMille, 1000) * t.travel_step;
   Fixed low = Fixed(), high = Fixed();
   int direction = 0;
   for (int r = 1; r <= rows; ++r) {
     int32_t* const c = d.coefficients[r];
-    if (!spline_line(c, 1, kTravelSolve)) return false;
+    const int slot = spline_line(c, 1, kTravelSolve);
+    if (slot >= 0) {
+      failed = {node_travel(t, node_of(slot, n)), rack_of(r)};
+      return BuildStatus::out_of_range;
+    }
     for (int i = 0; i + 1 < kTravelCoefficients; ++i) {
       const Fixed step = from_table(c[i + 1]) - from_table(c[i]);
       const int dir = step > Fixed() ? 1 : -1;
       if (direction == 0) direction = dir;
-      if (dir != direction || !((step < Fixed() ? -step : step) >= min_step)) return false;
+      if (dir != direction || !((step < Fixed() ? -step : step) >= min_step)) {
+        failed = {node_travel(t, node_of(i, n)), rack_of(r)};
+        return BuildStatus::damper_not_monotonic;
+      }
     }
-    // Its ends: the length at the domain's travel edges.
-    const Fixed six = Fixed::from_int(6);
-    const Fixed first = (from_table(c[0]) + Fixed::from_int(4) * from_table(c[1]) + from_table(c[2])) / six;
-    const Fixed last = (from_table(c[n]) + Fixed::from_int(4) * from_table(c[n + 1]) +
-                        from_table(c[n + 2])) / six;
+    // Its ends: the length at the domain's travel edges. The lengths every
+    // line reaches, [low, high], must not be empty: where it becomes so,
+    // this line's end beyond the others'.
+    const Fixed first = node_value(c, 0), last = node_value(c, n);
     const Fixed lo = direction > 0 ? first : last, hi = direction > 0 ? last : first;
     if (r == 1 || lo > low) low = lo;
     if (r == 1 || hi < high) high = hi;
+    if (!(low < high)) {
+      const bool low_end = low == lo;  // this line lies above the others
+      failed = {low_end == (direction > 0) ? t.domain.travel_min : t.domain.travel_max, rack_of(r)};
+      return BuildStatus::damper_not_monotonic;
+    }
   }
-  if (!(low < high)) return false;
   d.length_min = low;
   d.length_max = high;
   d.length_step = (high - low) / Fixed::from_int(kDamperIntervals);
@@ -405,30 +434,52 @@ bool solve_damper(CornerTables& t) {
       if (f > Fixed::from_int(1)) f = Fixed::from_int(1);
       const LinePoint p = spline_point(c, cell, q30(f));
       const Fixed travel = t.domain.travel_min + (Fixed::from_int(cell) + f) * t.travel_step;
-      if (!to_table(travel, row[m + 1])) return false;
-      if (m == 0 || m == kDamperIntervals)  // d travel / d length x spacing
-        if (!to_table(d.length_step / p.slope * t.travel_step, row[m == 0 ? 0 : kDamperCoefficients - 1]))
-          return false;
+      failed.travel = travel;
+      if (!to_table(travel, row[m + 1]) ||
+          ((m == 0 || m == kDamperIntervals) &&  // d travel / d length x spacing
+           !to_table(d.length_step / p.slope * t.travel_step, row[m == 0 ? 0 : kDamperCoefficients - 1]))) {
+        failed.rack = rack_of(r);
+        return BuildStatus::out_of_range;
+      }
     }
-    if (!spline_line(row, 1, kTravelSolve)) return false;
+    // Left as it was when a coefficient does not fit: the travel at its
+    // length node is there.
+    const int slot = spline_line(row, 1, kTravelSolve);
+    if (slot >= 0) {
+      failed = {from_table(row[node_of(slot, kDamperIntervals) + 1]), rack_of(r)};
+      return BuildStatus::out_of_range;
+    }
   }
   if (!t.domain.steered) {
     for (int r = 0; r < kDamperRackCoefficients; ++r)
       if (r != 1)
         for (int i = 0; i < kDamperCoefficients; ++i) d.coefficients[r][i] = d.coefficients[1][i];
-    return true;
+    return BuildStatus::ok;
   }
   // Along the rack: the end slopes from one-sided differences of the lines
-  // (the length changes smoothly with the rack), then the spline.
+  // (the length changes smoothly with the rack), then the spline, column
+  // by column. Where one does not fit: on the row of its slot, at the
+  // travel of that row's coefficient there (its own slot, intact): the
+  // travel at the column's length node to within one length step's.
   for (int i = 0; i < kDamperCoefficients; ++i) {
-    if (!to_table(end_slope(&d.coefficients[1][i], kDamperCoefficients), d.coefficients[0][i]) ||
-        !to_table(end_slope(&d.coefficients[kDamperRackCoefficients - 2][i], -kDamperCoefficients),
-                  d.coefficients[kDamperRackCoefficients - 1][i]) ||
-        !spline_line(&d.coefficients[0][i], kDamperCoefficients, kDamperRackSolve))
-      return false;
+    int32_t* const column = &d.coefficients[0][i];
+    int slot = 0;
+    if (to_table(end_slope(&column[kDamperCoefficients], kDamperCoefficients), column[0])) {
+      slot = kDamperRackCoefficients - 1;
+      if (to_table(end_slope(&column[(kDamperRackCoefficients - 2) * kDamperCoefficients], -kDamperCoefficients),
+                   column[(kDamperRackCoefficients - 1) * kDamperCoefficients]))
+        slot = spline_line(column, kDamperCoefficients, kDamperRackSolve);
+    }
+    if (slot >= 0) {
+      const int r = node_of(slot, kDamperRackIntervals) + 1;
+      failed = {from_table(d.coefficients[r][i]), rack_of(r)};
+      return BuildStatus::out_of_range;
+    }
   }
-  return true;
+  return BuildStatus::ok;
 }
+
+namespace {
 
 // Pass 4: the tables' estimate against the exact values at each check point
 // (and, for a damper sensor, the estimate from the exact damper length).
@@ -532,7 +583,7 @@ BuildResult build_tables(const Linkage<Fixed>& k, const Domain& d, CornerTables&
 
   const bool damper = d.input == TravelInput::damper;
   if (damper && !k.geometry.has_damper) {
-    result.status = BuildStatus::damper_not_monotonic;
+    result.status = BuildStatus::no_damper;
     return result;
   }
   const Fixed design_length = damper ? damper_length(k, design_pose(k)) : Fixed();
@@ -544,10 +595,7 @@ BuildResult build_tables(const Linkage<Fixed>& k, const Domain& d, CornerTables&
     result.status = BuildStatus::out_of_range;
     failed = {d.travel_min, d.steered ? d.rack_min : Fixed()};
   }
-  if (result.status == BuildStatus::ok && damper && !solve_damper(t)) {
-    result.status = BuildStatus::damper_not_monotonic;
-    failed = {d.travel_min, d.steered ? d.rack_min : Fixed()};
-  }
+  if (result.status == BuildStatus::ok && damper) result.status = solve_damper(t, failed);
   if (result.status == BuildStatus::ok) {
     CheckVisit check = {k, t, result.accuracy, design_length, Fixed()};
     Visit visit_checks = {nullptr, &check};

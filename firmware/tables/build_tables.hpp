@@ -62,8 +62,9 @@ enum class BuildStatus : unsigned char {
                  // see accuracy (the tables are complete, not to be trusted)
   damper_not_monotonic,  // a damper input whose length does not change with
                  // travel one way, at least kMinDamperRatePerMille mm per
-                 // 1000 mm, over the whole domain (or the geometry has no
-                 // damper): see travel/rack
+                 // 1000 mm, over the whole domain (or whose lengths at the
+                 // rack lines share no span): see travel/rack
+  no_damper,     // a damper input on a geometry without a damper
 };
 
 // A damper sensor's length must change at least this much per 1000 mm of
@@ -95,6 +96,20 @@ struct BuildResult {
 
 BuildResult build_tables(const Linkage<Fixed>& linkage, const Domain& domain,
                          CornerTables& out);
+
+// Pass 3, for a damper input (in the header for its tests): the damper
+// table from the length changes pass 1 stored in t.damper.coefficients,
+// row r for rack node 2 (r - 1) (rows 1 and on; one row, rack 0, when not
+// steered), slots 1..kTravelNodes the nodes' length change from design and
+// slots 0 and kTravelCoefficients - 1 its travel slopes at the edges times
+// the node spacing; t.domain, its steps set. Returns ok, or with `failed`
+// where: out_of_range at the node whose coefficient does not fit Q15.16
+// (for the inverted table, at the travel of its length node; along the
+// rack, to within one length step's travel);
+// damper_not_monotonic at the node starting the cell where the length
+// turns or changes too slowly (an edge for the end slopes), or at the end
+// of a line whose lengths leave the others' span.
+BuildStatus solve_damper(CornerTables& t, Target<Fixed>& failed);
 
 // One point of the build: `pose`, solved at `from`, moves to `at`. First
 // the cheap way: chord Newton from `guess` when `at` is within one table

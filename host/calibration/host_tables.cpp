@@ -88,6 +88,9 @@ CornerTablesReport configure_corner_tables(const GeometryFile& g, int samples) {
                        std::to_string(tables::kMinDamperRatePerMille) +
                        " mm per 1000 mm everywhere), so it cannot stand for the travel: narrow "
                        "[tables] travel or measure wheel travel" + g.fault_note);
+    case module::ConfigureStatus::no_damper:  // (the geometry file refuses it first)
+      throw InputError(g.path + ":" + std::to_string(g.sensor_line) + ": " + g.sensor_prefix +
+                       "sensor.kind: \"damper\" on a corner without a damper" + g.fault_note);
   }
   r.dense = measure_accuracy(exact, *r.tables, samples);
   return r;

@@ -18,6 +18,7 @@
 #include "kinematics/characteristics.hpp"
 #include "kinematics/make_linkage.hpp"
 #include "kinematics/solver.hpp"
+#include "module/configure.hpp"
 #include "support/exact_oracle.hpp"
 #include "support/fixed_helpers.hpp"
 #include "support/test_geometries.hpp"
@@ -826,9 +827,13 @@ TEST(Tables, DamperSensorGivesTheTravelAndTheBudget) {
 // A damper whose length does not change one way with the travel cannot
 // stand for it: laid across the arm point's path at design (its chassis
 // mount 300 mm away square to the arm point's motion there), it is
-// shortest near design and longer either way. Refused, as is a damper
-// sensor on a corner without a damper.
-TEST(Tables, DamperThatIsNotMonotonicIsRefused) {
+// shortest near design and longer either way. Refused where it stops
+// changing fast enough: on the first damper line (rack_min), at the node
+// starting the first cell going up in travel in whose middle the length's
+// rate (the double engine's, by central differences) has risen past
+// -kMinDamperRatePerMille / 1000 (it falls at first) -- not at the
+// domain's corner.
+TEST(Tables, DamperThatIsNotMonotonicIsRefusedWhereItTurns) {
   CornerGeometry<double> g = geometries::fs_front();
   {
     const Linkage<double> k0 = double_linkage(g);
@@ -843,10 +848,108 @@ TEST(Tables, DamperThatIsNotMonotonicIsRefused) {
   CHECK(damper_change(kd, -40.0, 0.0) > 0.0);  // longer at both ends: not monotonic
   CHECK(damper_change(kd, 40.0, 0.0) > 0.0);
   static tables::CornerTables t{};
-  LONGS_EQUAL(static_cast<int>(tables::BuildStatus::damper_not_monotonic),
-              static_cast<int>(tables::build_tables(fixed_linkage(g), damper_domain(), t).status));
-  g = geometries::fs_front();
+  const tables::BuildResult r = tables::build_tables(fixed_linkage(g), damper_domain(), t);
+  LONGS_EQUAL(static_cast<int>(tables::BuildStatus::damper_not_monotonic), static_cast<int>(r.status));
+  const double rack = to_double(r.rack), travel = to_double(r.travel), step = to_double(t.travel_step);
+  DOUBLES_EQUAL(-20.0, rack, 0.0);
+  auto rate = [&](double at) { return (damper_change(kd, at + 0.01, rack) - damper_change(kd, at - 0.01, rack)) / 0.02; };
+  const double limit = -tables::kMinDamperRatePerMille / 1000.0;
+  CHECK(rate(-60.0) < limit);  // falling at first
+  CHECK(travel > -60.0 + step);
+  // The table's rate is the spline's: to within 10% of the limit, the exact.
+  CHECK(rate(travel + step / 2) > 1.1 * limit);  // no longer falling fast enough here
+  CHECK(rate(travel - step / 2) < 0.9 * limit);  // a cell before, still falling
+}
+
+// A damper sensor on a corner without a damper: its own status, not a
+// damper that is not monotonic; configure() passes it on.
+TEST(Tables, DamperSensorWithoutADamperIsNoDamper) {
+  CornerGeometry<double> g = geometries::fs_front();
   g.has_damper = false;
-  LONGS_EQUAL(static_cast<int>(tables::BuildStatus::damper_not_monotonic),
+  static tables::CornerTables t{};
+  LONGS_EQUAL(static_cast<int>(tables::BuildStatus::no_damper),
               static_cast<int>(tables::build_tables(fixed_linkage(g), damper_domain(), t).status));
+  LONGS_EQUAL(static_cast<int>(kingpin::module::ConfigureStatus::no_damper),
+              static_cast<int>(kingpin::module::configure(to_fixed(g), damper_domain(), t).status));
+}
+
+// --- the damper table's own pass (tables::solve_damper) on lengths made up
+// --- to fail it, so that where it fails is known in closed form
+
+namespace {
+
+// Steered tables over travel +-range, rack +-20 mm, whose damper lines
+// (rack node 2 (r - 1) for line r) hold the length change `length(r,
+// travel)`, linear in travel with `rate`: the nodes' values and the end
+// slopes times the spacing, as pass 1 stores them.
+template <typename Length>
+void made_up_lengths(tables::CornerTables& t, double range, double rate, Length length) {
+  t = {};
+  t.domain = {to_fixed(-range), to_fixed(range), to_fixed(-20.0), to_fixed(20.0), true,
+              tables::TravelInput::damper};
+  t.travel_step = to_fixed(2 * range / tables::kTravelIntervals);
+  t.inv_travel_step = Fixed::from_int(1) / t.travel_step;
+  t.rack_step = to_fixed(40.0 / tables::kRackIntervals);
+  t.inv_rack_step = Fixed::from_int(1) / t.rack_step;
+  const double step = to_double(t.travel_step);
+  auto q16 = [](double v) { return static_cast<int32_t>(lround(v * 65536.0)); };
+  for (int r = 1; r <= tables::kDamperRackIntervals + 1; ++r) {
+    int32_t* row = t.damper.coefficients[r];
+    for (int i = 0; i < tables::kTravelNodes; ++i) row[i + 1] = q16(length(r, -range + step * i));
+    row[0] = row[tables::kTravelCoefficients - 1] = q16(rate * step);
+  }
+}
+
+}  // namespace
+
+// Linear lengths: the clamped spline is the line, and its B-spline
+// coefficients are its values at the nodes extended one step beyond each
+// edge. On line 4 (rack -8) the value one step beyond travel_max,
+// 30700 + 100 x 21 = 32800, leaves Q15.16 though every node's fits
+// (32700 at most): out_of_range at that line's node at travel_max.
+TEST(Tables, DamperLengthCoefficientBeyondTheQ16RangeIsOutOfRangeWhereItIs) {
+  static tables::CornerTables t{};
+  made_up_lengths(t, 60.0, 100.0 / 6.0, [](int r, double travel) {
+    return (r == 4 ? 30700.0 : 0.0) + 100.0 * (travel + 60.0) / 6.0;
+  });
+  kingpin::Target<Fixed> failed = {};
+  LONGS_EQUAL(static_cast<int>(tables::BuildStatus::out_of_range),
+              static_cast<int>(tables::solve_damper(t, failed)));
+  DOUBLES_EQUAL(60.0, to_double(failed.travel), 0.0);
+  DOUBLES_EQUAL(-8.0, to_double(failed.rack), 0.0);
+}
+
+// Lines alternating between length = travel - 5000 (odd lines, from rack
+// -20) and travel + 5000, travel +-10000 mm: they share the lengths
+// -5000..5000, which line 1 reaches at travel 0..10000 and line 2 at
+// -10000..0. The inverse's coefficients along the rack then alternate by
+// 10000 mm, and the rack end slope from them, at the first length node,
+// (-11 x 0 + 18 x -10000 - 9 x 0 + 2 x -10000) / 6 = -33333 (the travel
+// slope's 500 mm, in every line alike, cancels), leaves Q15.16:
+// out_of_range at line 1's travel there, 0 to within one length step's
+// travel, 500 mm (not the domain's corner, -10000).
+TEST(Tables, DamperTableBeyondTheQ16RangeAlongTheRackIsOutOfRangeWhereItIs) {
+  static tables::CornerTables t{};
+  made_up_lengths(t, 10000.0, 1.0, [](int r, double travel) { return travel + (r % 2 == 1 ? -5000.0 : 5000.0); });
+  kingpin::Target<Fixed> failed = {};
+  LONGS_EQUAL(static_cast<int>(tables::BuildStatus::out_of_range),
+              static_cast<int>(tables::solve_damper(t, failed)));
+  DOUBLES_EQUAL(-5000.0, to_double(t.damper.length_min), 1e-3);
+  DOUBLES_EQUAL(0.0, to_double(failed.travel), 500.0);
+  DOUBLES_EQUAL(-20.0, to_double(failed.rack), 0.0);
+}
+
+// Line 2 (rack -16) 200 mm longer than line 1 all along, which changes
+// 100 mm over the travel: no length change both reach, so the damper
+// cannot stand for the travel there; named at line 2's short end.
+TEST(Tables, DamperLinesWithoutACommonSpanAreRefusedAtTheLineThatLeavesIt) {
+  static tables::CornerTables t{};
+  made_up_lengths(t, 60.0, 100.0 / 120.0, [](int r, double travel) {
+    return (r == 2 ? 200.0 : 0.0) + 100.0 * travel / 120.0;
+  });
+  kingpin::Target<Fixed> failed = {};
+  LONGS_EQUAL(static_cast<int>(tables::BuildStatus::damper_not_monotonic),
+              static_cast<int>(tables::solve_damper(t, failed)));
+  DOUBLES_EQUAL(-60.0, to_double(failed.travel), 0.0);
+  DOUBLES_EQUAL(-16.0, to_double(failed.rack), 0.0);
 }
