@@ -12,7 +12,7 @@ namespace kingpin::can {
 
 using fixed::Fixed;
 
-enum class Corner : uint8_t { FL = 0, FR = 1, RL = 2, RR = 3 };
+enum class Corner : uint8_t { fl = 0, fr = 1, rl = 2, rr = 3 };
 constexpr int kCorners = 4;
 
 constexpr uint32_t kRideHeightId = 0x120;  // + corner

@@ -17,11 +17,11 @@ void bump(uint32_t& counter, uint32_t by = 1) {
 }
 
 bool is_front(int corner) {
-  return corner == static_cast<int>(can::Corner::FL) || corner == static_cast<int>(can::Corner::FR);
+  return corner == static_cast<int>(can::Corner::fl) || corner == static_cast<int>(can::Corner::fr);
 }
 
 bool is_right(int corner) {
-  return corner == static_cast<int>(can::Corner::FR) || corner == static_cast<int>(can::Corner::RR);
+  return corner == static_cast<int>(can::Corner::fr) || corner == static_cast<int>(can::Corner::rr);
 }
 
 // Per mille of the budget to ModuleConfig's percent, rounded up (a check

@@ -208,10 +208,10 @@ int32_t raw_mm(double mm) { return static_cast<int32_t>(std::lround(mm * 100.0))
 
 void Rig::configure_all() {
   const FsSetup& s = fs_setup();
-  module.set_corner(Corner::FL, &s.front);
-  module.set_corner(Corner::FR, &s.front);
-  module.set_corner(Corner::RL, &s.rear);
-  module.set_corner(Corner::RR, &s.rear);
+  module.set_corner(Corner::fl, &s.front);
+  module.set_corner(Corner::fr, &s.front);
+  module.set_corner(Corner::rl, &s.rear);
+  module.set_corner(Corner::rr, &s.rear);
   module.set_geometry_id(s.geometry_id);
 }
 

@@ -213,7 +213,7 @@ int kingpin::board::image_main() {
   NullSink bus;
   kingpin::hal::ManualClock clock;
   kingpin::module::Module m(bus, clock);
-  m.set_corner(kingpin::can::Corner::FL, &g_tables);
+  m.set_corner(kingpin::can::Corner::fl, &g_tables);
   m.on_frame(kingpin::can::encode_sensor(kingpin::can::kRackPositionId, 500, 0, 0));
   kingpin::can::CanFrame frames[16];
   for (uint32_t i = 0; i < 16; ++i)
@@ -243,7 +243,7 @@ int kingpin::board::image_main() {
   }
   // The same frames into a corner whose Travel is its damper's length
   // change: one more bicubic estimate (the damper table) per frame.
-  m.set_corner(kingpin::can::Corner::FL, &g_damper_tables);
+  m.set_corner(kingpin::can::Corner::fl, &g_damper_tables);
   uint64_t damper_worst = 0;
   for (uint32_t i = 0; i < 64; ++i) {
     clock.set(uint64_t{1000000} + uint64_t{i} * 10000u);
@@ -271,10 +271,10 @@ int kingpin::board::image_main() {
     car.corner[i] = {i < 2 ? F() : F::from_int(-1530), F::from_int(i < 2 ? 600 : 580), F()};
   car.axle_spacing = F::from_int(1530);
   kingpin::module::Module road(bus, clock);
-  road.set_corner(kingpin::can::Corner::FL, &g_tables);
-  road.set_corner(kingpin::can::Corner::FR, &g_tables);
-  road.set_corner(kingpin::can::Corner::RL, &g_damper_tables);
-  road.set_corner(kingpin::can::Corner::RR, &g_damper_tables);
+  road.set_corner(kingpin::can::Corner::fl, &g_tables);
+  road.set_corner(kingpin::can::Corner::fr, &g_tables);
+  road.set_corner(kingpin::can::Corner::rl, &g_damper_tables);
+  road.set_corner(kingpin::can::Corner::rr, &g_damper_tables);
   road.set_vehicle(&car);
   uint64_t road_worst = 0;
   uint64_t road_sum = 0;

@@ -88,8 +88,8 @@ void tables_and_module() {
   }
   Bus bus;
   kingpin::module::Module m(bus, bus);
-  m.set_corner(kingpin::can::Corner::FL, &g_tables);
-  m.set_corner(kingpin::can::Corner::FR, &g_tables);
+  m.set_corner(kingpin::can::Corner::fl, &g_tables);
+  m.set_corner(kingpin::can::Corner::fr, &g_tables);
   for (int step = 0; step < 200; ++step) {
     bus.now_ = static_cast<uint64_t>(step) * 5000u;
     const uint8_t counter = static_cast<uint8_t>(step & 15);

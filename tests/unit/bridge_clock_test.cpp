@@ -28,15 +28,15 @@ TEST(BridgeClock, ABridgeHeldUpAfterReadingDoesNotSeeItsSensorsGoSilent) {
   rig.preempt_us = 40000;
   for (int i = 0; i < 5; ++i) {
     rig.push_rack(1.0);
-    rig.push_travel(Corner::FL, 2.0);
-    rig.push_travel(Corner::RL, 2.0);
+    rig.push_travel(Corner::fl, 2.0);
+    rig.push_travel(Corner::rl, 2.0);
     rig.step();
   }
   LONGS_EQUAL(0, rig.module().timeouts);
-  const std::vector<AlignmentMsg> fl = rig.alignments(Corner::FL, 9);
+  const std::vector<AlignmentMsg> fl = rig.alignments(Corner::fl, 9);
   LONGS_EQUAL(5, fl.size());
   for (const AlignmentMsg& m : fl) CHECK(m.valid && !m.sensor_fault);
-  LONGS_EQUAL(5, rig.alignments(Corner::RL, 9).size());
+  LONGS_EQUAL(5, rig.alignments(Corner::rl, 9).size());
 }
 
 TEST(BridgeClock, FramesThatWaitedInTheSocketAreJudgedByTheirArrival) {
@@ -46,16 +46,16 @@ TEST(BridgeClock, FramesThatWaitedInTheSocketAreJudgedByTheirArrival) {
   rig.step();
   const uint64_t r = rig.realtime;
   rig.bus.push(rig.sensor(fake_bus::kRack, 100, r));
-  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::FL), 100, r + 500));
+  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::fl), 100, r + 500));
   rig.advance_ms(1);
   rig.step();
-  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::FR), 100, r + 1000));
+  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::fr), 100, r + 1000));
   rig.bus.push(rig.sensor(fake_bus::kRack, 100, r + 10000));
-  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::FL), 100, r + 10500));
-  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::FR), 100, r + 11000));
+  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::fl), 100, r + 10500));
+  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::fr), 100, r + 11000));
   rig.advance_ms(40);
   rig.step();
-  const std::vector<AlignmentMsg> fr = rig.alignments(Corner::FR, 9);
+  const std::vector<AlignmentMsg> fr = rig.alignments(Corner::fr, 9);
   LONGS_EQUAL(2, fr.size());
   CHECK(fr[0].valid && !fr[0].rack_stale);
   CHECK(fr[1].valid);
@@ -74,14 +74,14 @@ TEST(BridgeClock, AFrameArrivingDuringTheReadIsPlacedAtItsArrival) {
   rig.bus.push(rig.sensor(fake_bus::kRack, 100, r));
   rig.step();
   rig.advance_ms(29);
-  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::FR), 100, r + 30500));
+  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::fr), 100, r + 30500));
   bool once = true;
   rig.bus.on_receive([&] {
     if (once) rig.advance_ms(2);
     once = false;
   });
   rig.step();
-  const std::vector<AlignmentMsg> fr = rig.alignments(Corner::FR, 9);
+  const std::vector<AlignmentMsg> fr = rig.alignments(Corner::fr, 9);
   LONGS_EQUAL(1, fr.size());
   CHECK(!fr[0].valid);
   CHECK(fr[0].rack_stale);
@@ -97,15 +97,15 @@ TEST(BridgeClock, ABacklogLeftForTheNextTurnIsNotOvertakenByTheTick) {
   rig.bus.push(rig.sensor(fake_bus::kRack, 100, r));
   const int backlog = 64 * 64;  // Bridge::kMaxBatchesPerStep batches of 64
   for (int i = 0; i < backlog; ++i)
-    rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::RL), 100, r + 100));
-  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::FR), 100, r + 200));
+    rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::rl), 100, r + 100));
+  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::fr), 100, r + 200));
   rig.advance_ms(40);
   rig.step();
   CHECK(rig.module().rx < static_cast<uint32_t>(backlog + 2));  // the backlog spans two turns
   rig.step();
   LONGS_EQUAL(backlog + 2, rig.module().rx);
   std::vector<AlignmentMsg> answers;  // to FR's frame, not its silence reports
-  for (const AlignmentMsg& m : rig.alignments(Corner::FR, 9))
+  for (const AlignmentMsg& m : rig.alignments(Corner::fr, 9))
     if (!m.sensor_fault) answers.push_back(m);
   LONGS_EQUAL(1, answers.size());
   CHECK(answers[0].valid && !answers[0].rack_stale);
@@ -119,10 +119,10 @@ TEST(BridgeClock, AReadingOfTheClocksHeldUpDoesNotMisplaceFrames) {
   rig.bus.push(rig.sensor(fake_bus::kRack, 100, r));
   rig.step();
   rig.advance_ms(20);
-  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::FR), 100, r + 20000));
+  rig.bus.push(rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, Corner::fr), 100, r + 20000));
   rig.preempt_us = 25000;
   rig.step();
-  const std::vector<AlignmentMsg> fr = rig.alignments(Corner::FR, 9);
+  const std::vector<AlignmentMsg> fr = rig.alignments(Corner::fr, 9);
   LONGS_EQUAL(1, fr.size());
   CHECK(fr[0].valid && !fr[0].rack_stale);
 }

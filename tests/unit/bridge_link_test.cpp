@@ -48,12 +48,12 @@ void resume_and_check_answers(BridgeRig& rig) {
   rig.bus.clear_send_failures();
   const size_t before = rig.sent();
   rig.push_rack(1.0);
-  rig.push_travel(Corner::FL, 3.0);
-  rig.push_travel(Corner::RR, -3.0);
+  rig.push_travel(Corner::fl, 3.0);
+  rig.push_travel(Corner::rr, -3.0);
   rig.advance_ms(1);
   rig.step();
-  const std::vector<AlignmentMsg> fl = rig.alignments(Corner::FL, before);
-  const std::vector<AlignmentMsg> rr = rig.alignments(Corner::RR, before);
+  const std::vector<AlignmentMsg> fl = rig.alignments(Corner::fl, before);
+  const std::vector<AlignmentMsg> rr = rig.alignments(Corner::rr, before);
   LONGS_EQUAL(1, fl.size());
   LONGS_EQUAL(1, rr.size());
   CHECK(fl[0].valid);
@@ -133,8 +133,8 @@ TEST(BridgeLink, AnOutageSeenOnlyBySendIsReported) {
 TEST(BridgeLink, FramesWaitingOnEnobufsAreDiscardedWhenTheLinkGoesDown) {
   rig.step();
   rig.bus.fail_sends(BusStatus::would_block, 2);
-  rig.push_travel(Corner::RL, 1.0);
-  rig.push_travel(Corner::RR, 1.0);
+  rig.push_travel(Corner::rl, 1.0);
+  rig.push_travel(Corner::rr, 1.0);
   rig.step();  // 4 frames wait
   rig.advance_ms(1);
   rig.step();
@@ -155,7 +155,7 @@ TEST(BridgeLink, InputIsCountedThroughAnOutage) {
   rig.step();
   rig.bus.fail_sends(BusStatus::interface_down, 100000);
   for (int i = 0; i < 5; ++i) {
-    rig.push_travel(Corner::RL, 1.0);
+    rig.push_travel(Corner::rl, 1.0);
     rig.bus.push_status(BusStatus::interface_down);
     rig.advance_ms(10);
     rig.step();

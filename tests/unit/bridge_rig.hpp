@@ -44,10 +44,10 @@ struct BridgeRig {
                [this](const std::string& s) { reports.push_back(s); }) {
     const fake_bus::FsSetup& s = fake_bus::fs_setup();
     kingpin::module::Module& m = bridge.module();
-    m.set_corner(Corner::FL, &s.front);
-    m.set_corner(Corner::FR, &s.front);
-    m.set_corner(Corner::RL, &s.rear);
-    m.set_corner(Corner::RR, &s.rear);
+    m.set_corner(Corner::fl, &s.front);
+    m.set_corner(Corner::fr, &s.front);
+    m.set_corner(Corner::rl, &s.rear);
+    m.set_corner(Corner::rr, &s.rear);
     m.set_geometry_id(s.geometry_id);
   }
 

@@ -32,14 +32,14 @@ TEST(BridgeSend, EnobufsIsRetriedLaterAndCountedWhileReceiveGoesOn) {
 
   rig.bus.fail_sends(BusStatus::would_block, 3);
   rig.push_rack(0.0);
-  rig.push_travel(Corner::FL, 10.0, rig.realtime - 100);
+  rig.push_travel(Corner::fl, 10.0, rig.realtime - 100);
   rig.step();  // received; the send fails (1)
   LONGS_EQUAL(2, rig.module().rx);
   LONGS_EQUAL(first, rig.sent());
   LONGS_EQUAL(1, rig.failed_attempts());
 
   rig.advance_ms(1);
-  rig.push_travel(Corner::FR, -10.0, rig.realtime - 50);
+  rig.push_travel(Corner::fr, -10.0, rig.realtime - 50);
   rig.step();  // a short wait only, the new frame is received; the send fails (2)
   CHECK(rig.bus.last_wait_ms() >= 1);
   CHECK(rig.bus.last_wait_ms() < kWaitMs);
@@ -55,10 +55,10 @@ TEST(BridgeSend, EnobufsIsRetriedLaterAndCountedWhileReceiveGoesOn) {
   CHECK(rig.bus.last_wait_ms() >= 1);
   const std::vector<CanFrame>& s = rig.bus.sent();
   LONGS_EQUAL(first + 4, s.size());
-  LONGS_EQUAL(fake_bus::id_of(fake_bus::kAlignment, Corner::FL), s[first].id);
-  LONGS_EQUAL(fake_bus::id_of(fake_bus::kSteering, Corner::FL), s[first + 1].id);
-  LONGS_EQUAL(fake_bus::id_of(fake_bus::kAlignment, Corner::FR), s[first + 2].id);
-  LONGS_EQUAL(fake_bus::id_of(fake_bus::kSteering, Corner::FR), s[first + 3].id);
+  LONGS_EQUAL(fake_bus::id_of(fake_bus::kAlignment, Corner::fl), s[first].id);
+  LONGS_EQUAL(fake_bus::id_of(fake_bus::kSteering, Corner::fl), s[first + 1].id);
+  LONGS_EQUAL(fake_bus::id_of(fake_bus::kAlignment, Corner::fr), s[first + 2].id);
+  LONGS_EQUAL(fake_bus::id_of(fake_bus::kSteering, Corner::fr), s[first + 3].id);
   CHECK(fake_bus::decode_alignment(s[first]).valid);
   CHECK(fake_bus::decode_alignment(s[first + 2]).valid);
 
@@ -79,7 +79,7 @@ TEST(BridgeSend, EnobufsIsRetriedLaterAndCountedWhileReceiveGoesOn) {
 TEST(BridgeSend, OneAttemptPerTurnWhileTheQueueIsFull) {
   rig.step();
   rig.bus.fail_sends(BusStatus::would_block, 1000);
-  rig.push_travel(Corner::RL, 5.0);
+  rig.push_travel(Corner::rl, 5.0);
   rig.step();
   const int attempts = rig.bus.send_attempts();
   for (int i = 0; i < 10; ++i) {
@@ -95,7 +95,7 @@ TEST(BridgeSend, TheQueueIsBoundedAndReceiveGoesOnWhenItIsFull) {
   rig.step();
   const size_t first = rig.sent();
   rig.bus.fail_sends(BusStatus::would_block, 100000);
-  for (int i = 0; i < 2500; ++i) rig.push_travel(Corner::RL, (i % 100) * 0.1);
+  for (int i = 0; i < 2500; ++i) rig.push_travel(Corner::rl, (i % 100) * 0.1);
   rig.step();
   LONGS_EQUAL(2500, rig.module().rx);
   LONGS_EQUAL(2500, rig.module().used);
@@ -107,7 +107,7 @@ TEST(BridgeSend, TheQueueIsBoundedAndReceiveGoesOnWhenItIsFull) {
   LONGS_EQUAL(rig.failed_attempts() + rig.module().tx_failed, st.tx_errors);
 
   // Sends still failing, the queue full: frames are still received and used.
-  for (int i = 0; i < 100; ++i) rig.push_travel(Corner::RR, 1.0);
+  for (int i = 0; i < 100; ++i) rig.push_travel(Corner::rr, 1.0);
   rig.advance_ms(1);
   rig.step();
   LONGS_EQUAL(2600, rig.module().rx);
@@ -127,10 +127,10 @@ TEST(BridgeSend, AFrameTheBusRefusesIsDroppedAndTheRestGoOn) {
   rig.step();
   const size_t first = rig.sent();
   rig.bus.fail_sends(BusStatus::error, 1);
-  rig.push_travel(Corner::RL, 5.0);
+  rig.push_travel(Corner::rl, 5.0);
   rig.step();
   LONGS_EQUAL(first + 1, rig.sent());
-  LONGS_EQUAL(fake_bus::id_of(fake_bus::kSteering, Corner::RL), rig.bus.sent()[first].id);
+  LONGS_EQUAL(fake_bus::id_of(fake_bus::kSteering, Corner::rl), rig.bus.sent()[first].id);
   LONGS_EQUAL(1, rig.bridge.stats().tx_errors);
   CHECK(rig.reports.size() <= 1);  // an error may be reported, once
 }
@@ -139,11 +139,11 @@ TEST(BridgeSend, ABacklogOfInputIsAnsweredInFull) {
   rig.step();
   const size_t first = rig.sent();
   rig.push_rack(2.0);
-  for (int i = 0; i < 3000; ++i) rig.push_travel(Corner::FL, (i % 200) * 0.2 - 20.0);
+  for (int i = 0; i < 3000; ++i) rig.push_travel(Corner::fl, (i % 200) * 0.2 - 20.0);
   rig.step();
   // Everything read in one turn, every ride-height frame answered, valid.
   LONGS_EQUAL(3001, rig.module().rx);
-  const std::vector<AlignmentMsg> a = rig.alignments(Corner::FL, first);
+  const std::vector<AlignmentMsg> a = rig.alignments(Corner::fl, first);
   LONGS_EQUAL(3000, a.size());
   for (const AlignmentMsg& m : a) CHECK(m.valid);
   LONGS_EQUAL(0, rig.module().tx_failed);
@@ -153,7 +153,7 @@ TEST(BridgeSend, ABacklogOfInputIsAnsweredInFull) {
 
 TEST(BridgeSend, ATurnReadsABoundedAmountAndTicksBetween) {
   rig.step();
-  for (int i = 0; i < 20000; ++i) rig.push_travel(Corner::RL, 1.0);
+  for (int i = 0; i < 20000; ++i) rig.push_travel(Corner::rl, 1.0);
   rig.advance_ms(100);
   const size_t status_before = rig.bus.sent().size();
   rig.step();
@@ -167,6 +167,6 @@ TEST(BridgeSend, ATurnReadsABoundedAmountAndTicksBetween) {
   LONGS_EQUAL(1, statuses);
   for (int i = 0; i < 20 && rig.module().rx < 20000; ++i) rig.step();
   LONGS_EQUAL(20000, rig.module().rx);
-  LONGS_EQUAL(20000, rig.alignments(Corner::RL).size() - 1);  // + the first tick's invalid one
+  LONGS_EQUAL(20000, rig.alignments(Corner::rl).size() - 1);  // + the first tick's invalid one
   LONGS_EQUAL(0, rig.bridge.stats().tx_errors);
 }

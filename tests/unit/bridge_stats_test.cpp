@@ -46,27 +46,27 @@ TEST_GROUP(BridgeStats) {
 TEST(BridgeStats, EveryInputFrameLandsInExactlyOneBucket) {
   rig.step();
   rig.bus.push(rig.sensor(fake_bus::kRack, 0));                       // used
-  rig.bus.push(rig.sensor(ride_height(Corner::FL), 100));             // used
-  RxFrame crc = rig.sensor(ride_height(Corner::FL), 100);
+  rig.bus.push(rig.sensor(ride_height(Corner::fl), 100));             // used
+  RxFrame crc = rig.sensor(ride_height(Corner::fl), 100);
   crc.frame.data[7] = static_cast<uint8_t>(crc.frame.data[7] ^ 0x5A);  // bad CRC
   rig.bus.push(crc);
-  RxFrame dlc = rig.sensor(ride_height(Corner::FR), 100);
+  RxFrame dlc = rig.sensor(ride_height(Corner::fr), 100);
   dlc.frame.dlc = 6;                                                   // wrong DLC
   rig.bus.push(dlc);
-  RxFrame first = rig.sensor(ride_height(Corner::RL), 100);
+  RxFrame first = rig.sensor(ride_height(Corner::rl), 100);
   rig.bus.push(first);                                                 // used
   rig.bus.push(first);                                                 // repeated counter
-  rig.bus.push(rig.sensor(ride_height(Corner::RR), kingpin::can::kNotAvailable));  // n/a
+  rig.bus.push(rig.sensor(ride_height(Corner::rr), kingpin::can::kNotAvailable));  // n/a
   RxFrame unknown = rig.sensor(0x7FF, 0);                              // unknown ID
   rig.bus.push(unknown);
   RxFrame error = {};                                                  // error frame
   error.error = true;
   error.frame = {0x004, 8, {0, 0x04, 0, 0, 0, 0, 0, 0}};
   rig.bus.push(error);
-  RxFrame ext = rig.sensor(ride_height(Corner::RR), 100);              // extended
+  RxFrame ext = rig.sensor(ride_height(Corner::rr), 100);              // extended
   ext.extended = true;
   rig.bus.push(ext);
-  RxFrame rtr = rig.sensor(ride_height(Corner::RR), 100);              // remote
+  RxFrame rtr = rig.sensor(ride_height(Corner::rr), 100);              // remote
   rtr.remote = true;
   rig.bus.push(rtr);
   rig.step();
@@ -90,18 +90,18 @@ TEST(BridgeStats, ErrorExtendedAndRemoteFramesNeverReachTheModule) {
   rig.step();
   const size_t before = rig.sent();
   // Each would be a valid RideHeight_RL frame if its flag were ignored.
-  RxFrame ext = rig.sensor(ride_height(Corner::RL), 500);
+  RxFrame ext = rig.sensor(ride_height(Corner::rl), 500);
   ext.extended = true;
-  RxFrame rtr = rig.sensor(ride_height(Corner::RL), 500);
+  RxFrame rtr = rig.sensor(ride_height(Corner::rl), 500);
   rtr.remote = true;
-  RxFrame err = rig.sensor(ride_height(Corner::RL), 500);
+  RxFrame err = rig.sensor(ride_height(Corner::rl), 500);
   err.error = true;
   rig.bus.push(ext);
   rig.bus.push(rtr);
   rig.bus.push(err);
   rig.step();
   LONGS_EQUAL(0, rig.module().rx);
-  LONGS_EQUAL(0, rig.alignments(Corner::RL, before).size());
+  LONGS_EQUAL(0, rig.alignments(Corner::rl, before).size());
   const kingpin::host::BridgeStats& st = rig.bridge.stats();
   LONGS_EQUAL(3, st.rx);
   LONGS_EQUAL(0, st.used);
@@ -124,9 +124,9 @@ TEST(BridgeStats, KernelDropsAreReported) {
 TEST(BridgeStats, LatencyRunsFromTheKernelTimestampToTheSend) {
   rig.step();
   const uint64_t r = rig.realtime;
-  rig.bus.push(rig.sensor(ride_height(Corner::RL), 100, r - 100));
-  rig.bus.push(rig.sensor(ride_height(Corner::RR), 100, r - 300));
-  rig.bus.push(rig.sensor(ride_height(Corner::RL), 200, r - 200));
+  rig.bus.push(rig.sensor(ride_height(Corner::rl), 100, r - 100));
+  rig.bus.push(rig.sensor(ride_height(Corner::rr), 100, r - 300));
+  rig.bus.push(rig.sensor(ride_height(Corner::rl), 200, r - 200));
   rig.step();
   const kingpin::host::BridgeStats& st = rig.bridge.stats();
   LONGS_EQUAL(3, st.latency.count());  // one per answered ride-height frame
@@ -138,7 +138,7 @@ TEST(BridgeStats, LatencyRunsFromTheKernelTimestampToTheSend) {
 TEST(BridgeStats, LatencyIncludesTheTimeAnAnswerWaitedToBeSent) {
   rig.step();
   rig.bus.fail_sends(BusStatus::would_block, 1);
-  rig.bus.push(rig.sensor(ride_height(Corner::RL), 100, rig.realtime - 40));
+  rig.bus.push(rig.sensor(ride_height(Corner::rl), 100, rig.realtime - 40));
   rig.step();
   rig.advance_ms(2);
   rig.step();
@@ -150,7 +150,7 @@ TEST(BridgeStats, OnlyAnsweredRideHeightFramesGiveLatencySamples) {
   rig.step();
   // Rack frames, rejected frames and the periodic frames add no sample.
   rig.bus.push(rig.sensor(fake_bus::kRack, 100, rig.realtime - 10));
-  RxFrame bad = rig.sensor(ride_height(Corner::RL), 100, rig.realtime - 10);
+  RxFrame bad = rig.sensor(ride_height(Corner::rl), 100, rig.realtime - 10);
   bad.frame.data[7] = static_cast<uint8_t>(bad.frame.data[7] ^ 1);
   rig.bus.push(bad);
   rig.step();
@@ -161,7 +161,7 @@ TEST(BridgeStats, OnlyAnsweredRideHeightFramesGiveLatencySamples) {
   CHECK(rig.bridge.stats().tx > 9 * 3);
   LONGS_EQUAL(0, rig.bridge.stats().latency.count());
   // Without a kernel timestamp, the receive time stands in for it.
-  rig.bus.push(rig.sensor(ride_height(Corner::RR), 100, 0));
+  rig.bus.push(rig.sensor(ride_height(Corner::rr), 100, 0));
   rig.step();
   LONGS_EQUAL(1, rig.bridge.stats().latency.count());
   LONGS_EQUAL(0, rig.bridge.stats().latency.max());
@@ -171,8 +171,8 @@ TEST(BridgeStats, JsonIsExactlyAsSpecified) {
   rig.step();  // 9 frames: 4 corners x 2 invalid, ModuleStatus
   rig.bus.add_kernel_drops(3);
   rig.bus.push(rig.sensor(fake_bus::kRack, 0));
-  rig.bus.push(rig.sensor(ride_height(Corner::FL), 100, rig.realtime - 250));
-  RxFrame bad = rig.sensor(ride_height(Corner::FR), 100);
+  rig.bus.push(rig.sensor(ride_height(Corner::fl), 100, rig.realtime - 250));
+  RxFrame bad = rig.sensor(ride_height(Corner::fr), 100);
   bad.frame.dlc = 7;
   rig.bus.push(bad);
   rig.bus.fail_sends(BusStatus::would_block, 1);
@@ -194,8 +194,8 @@ TEST(BridgeStats, JsonBeforeAnyInput) {
 TEST(BridgeStats, SummaryIsOneLineWithInOutRejectedDropped) {
   rig.step();
   rig.bus.add_kernel_drops(4);
-  rig.bus.push(rig.sensor(ride_height(Corner::RL), 100));
-  RxFrame bad = rig.sensor(ride_height(Corner::RL), 100);
+  rig.bus.push(rig.sensor(ride_height(Corner::rl), 100));
+  RxFrame bad = rig.sensor(ride_height(Corner::rl), 100);
   bad.frame.dlc = 2;
   rig.bus.push(bad);
   rig.step();

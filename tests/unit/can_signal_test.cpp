@@ -641,7 +641,7 @@ TEST_GROUP(CanMessages){};
 
 TEST(CanMessages, EncodeAlignmentByHand) {
   kingpin::can::AlignmentOut a = {to_fixed(-1.234), to_fixed(0.5), to_fixed(5.678), true, false, true, false};
-  const CanFrame f = kingpin::can::encode_alignment(kingpin::can::Corner::FL, a, 9);
+  const CanFrame f = kingpin::can::encode_alignment(kingpin::can::Corner::fl, a, 9);
   LONGS_EQUAL(0x220, f.id);
   LONGS_EQUAL(8, f.dlc);
   // Camber -1234 = 0xFB2E, toe 250 = 0x00FA, caster 5678 = 0x162E,
@@ -654,17 +654,17 @@ TEST(CanMessages, EncodeAlignmentByHand) {
   a.sensor_fault = true;
   a.clamped = false;
   a.rack_stale = true;
-  const CanFrame g = kingpin::can::encode_alignment(kingpin::can::Corner::RR, a, 0);
+  const CanFrame g = kingpin::can::encode_alignment(kingpin::can::Corner::rr, a, 0);
   LONGS_EQUAL(0x223, g.id);
   LONGS_EQUAL(0xA0, g.data[6]);  // SensorFault 0x20 | RackStale 0x80, counter 0
   CHECK(fake_bus::ref_e2e_ok(g));
-  LONGS_EQUAL(0x221, kingpin::can::encode_alignment(kingpin::can::Corner::FR, a, 0).id);
-  LONGS_EQUAL(0x222, kingpin::can::encode_alignment(kingpin::can::Corner::RL, a, 0).id);
+  LONGS_EQUAL(0x221, kingpin::can::encode_alignment(kingpin::can::Corner::fr, a, 0).id);
+  LONGS_EQUAL(0x222, kingpin::can::encode_alignment(kingpin::can::Corner::rl, a, 0).id);
 }
 
 TEST(CanMessages, EncodeSteeringAxisByHand) {
   const kingpin::can::SteeringAxisOut s = {to_fixed(8.5), to_fixed(-12.34), to_fixed(25.6), false};
-  const CanFrame f = kingpin::can::encode_steering_axis(kingpin::can::Corner::RR, s, 15);
+  const CanFrame f = kingpin::can::encode_steering_axis(kingpin::can::Corner::rr, s, 15);
   LONGS_EQUAL(0x233, f.id);
   LONGS_EQUAL(8, f.dlc);
   // KPI 8500 = 0x2134, scrub -1234 = 0xFB2E, trail 2560 = 0x0A00, counter 15.
@@ -672,7 +672,7 @@ TEST(CanMessages, EncodeSteeringAxisByHand) {
   MEMCMP_EQUAL(want, f.data, 7);
   CHECK(fake_bus::ref_e2e_ok(f));
   const kingpin::can::SteeringAxisOut v = {to_fixed(8.5), to_fixed(-12.34), to_fixed(25.6), true};
-  const CanFrame g = kingpin::can::encode_steering_axis(kingpin::can::Corner::FL, v, 1);
+  const CanFrame g = kingpin::can::encode_steering_axis(kingpin::can::Corner::fl, v, 1);
   LONGS_EQUAL(0x230, g.id);
   LONGS_EQUAL(0x11, g.data[6]);
   CHECK(fake_bus::ref_e2e_ok(g));

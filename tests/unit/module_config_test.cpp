@@ -65,8 +65,8 @@ TEST(ModuleConfig, NotSentWhileEveryConfigurationWorked) {
 TEST(ModuleConfig, NamesTheCornerThatFailed) {
   rig.configure_all();
   // FR's tables missed the budget by 83 % (1,830 per mille); RR refused.
-  rig.module.set_corner_fault(Corner::FR, CornerConfig::over_budget, 1830);
-  rig.module.set_corner_fault(Corner::RR, CornerConfig::refused);
+  rig.module.set_corner_fault(Corner::fr, CornerConfig::over_budget, 1830);
+  rig.module.set_corner_fault(Corner::rr, CornerConfig::refused);
   rig.run_ms(300);
   const std::vector<CanFrame> status = frames_with_id(rig, fake_bus::kStatus);
   const std::vector<CanFrame> config = frames_with_id(rig, kConfig);
@@ -99,15 +99,15 @@ TEST(ModuleConfig, NamesTheCornerThatFailed) {
 // others work as ever.
 TEST(ModuleConfig, FailedCornerIsNotAnswered) {
   rig.configure_all();
-  rig.module.set_corner_fault(Corner::FR, CornerConfig::over_budget, 2000);
+  rig.module.set_corner_fault(Corner::fr, CornerConfig::over_budget, 2000);
   rig.rack(0.0);
-  rig.travel(Corner::FR, 5.0);
-  rig.travel(Corner::FL, 5.0);
-  LONGS_EQUAL(0, rig.sink.count(fake_bus::id_of(fake_bus::kAlignment, Corner::FR)));
-  LONGS_EQUAL(1, rig.sink.count(fake_bus::id_of(fake_bus::kAlignment, Corner::FL)));
+  rig.travel(Corner::fr, 5.0);
+  rig.travel(Corner::fl, 5.0);
+  LONGS_EQUAL(0, rig.sink.count(fake_bus::id_of(fake_bus::kAlignment, Corner::fr)));
+  LONGS_EQUAL(1, rig.sink.count(fake_bus::id_of(fake_bus::kAlignment, Corner::fl)));
   LONGS_EQUAL(1, rig.module.counters().ignored);
   rig.run_ms(500);
-  LONGS_EQUAL(0, rig.sink.count(fake_bus::id_of(fake_bus::kAlignment, Corner::FR)));
+  LONGS_EQUAL(0, rig.sink.count(fake_bus::id_of(fake_bus::kAlignment, Corner::fr)));
   LONGS_EQUAL(rig.module.counters().rx, rig.module.counters().used + rig.module.counters().rejected());
 }
 
@@ -117,7 +117,7 @@ TEST(ModuleConfig, BudgetUseRoundsUpAndSaturates) {
   const int cases[][2] = {{1001, 101}, {1000, 100}, {1, 1}, {0, 0}, {2539, 254}, {2541, 255}, {65534, 255}};
   for (const auto& c : cases) {
     Rig r;
-    r.module.set_corner_fault(Corner::RL, CornerConfig::over_budget, static_cast<uint16_t>(c[0]));
+    r.module.set_corner_fault(Corner::rl, CornerConfig::over_budget, static_cast<uint16_t>(c[0]));
     r.module.tick();
     const std::vector<CanFrame> config = frames_with_id(r, kConfig);
     LONGS_EQUAL(1, config.size());

@@ -87,32 +87,32 @@ TEST_GROUP(ModuleFreshness) {
 
 TEST(ModuleFreshness, RackWithin30msIsFreshBeyondItIsStale) {
   rig.rack(3.0);
-  check_flags(answer_to(rig, Corner::FL, 5.0), true, false, false, "same instant");
+  check_flags(answer_to(rig, Corner::fl, 5.0), true, false, false, "same instant");
   rig.clock.advance_ms(30);  // 3 nominal cycles: still fresh
-  check_flags(answer_to(rig, Corner::FL, 5.0), true, false, false, "rack 30 ms old");
-  check_flags(answer_to(rig, Corner::FR, 5.0), true, false, false, "FR, rack 30 ms old");
+  check_flags(answer_to(rig, Corner::fl, 5.0), true, false, false, "rack 30 ms old");
+  check_flags(answer_to(rig, Corner::fr, 5.0), true, false, false, "FR, rack 30 ms old");
   rig.clock.advance_ms(1);  // silent > 30 ms
-  check_flags(answer_to(rig, Corner::FL, 5.0), false, false, true, "rack 31 ms old");
-  check_flags(answer_to(rig, Corner::FR, 5.0), false, false, true, "FR, rack 31 ms old");
+  check_flags(answer_to(rig, Corner::fl, 5.0), false, false, true, "rack 31 ms old");
+  check_flags(answer_to(rig, Corner::fr, 5.0), false, false, true, "FR, rack 31 ms old");
   // Not for a rear corner.
-  check_flags(answer_to(rig, Corner::RL, 5.0), true, false, false, "RL, rack 31 ms old");
-  check_flags(answer_to(rig, Corner::RR, 5.0), true, false, false, "RR, rack 31 ms old");
+  check_flags(answer_to(rig, Corner::rl, 5.0), true, false, false, "RL, rack 31 ms old");
+  check_flags(answer_to(rig, Corner::rr, 5.0), true, false, false, "RR, rack 31 ms old");
   // The rack comes back: valid again at once.
   rig.rack(3.0);
-  check_flags(answer_to(rig, Corner::FL, 5.0), true, false, false, "rack back");
+  check_flags(answer_to(rig, Corner::fl, 5.0), true, false, false, "rack back");
 }
 
 TEST(ModuleFreshness, RackStaleByAMicrosecond) {
   rig.rack(0.0);
   rig.clock.advance_us(30000);
-  check_flags(answer_to(rig, Corner::FL, 0.0), true, false, false, "30.000 ms");
+  check_flags(answer_to(rig, Corner::fl, 0.0), true, false, false, "30.000 ms");
   rig.clock.advance_us(1);
-  check_flags(answer_to(rig, Corner::FL, 0.0), false, false, true, "30.001 ms");
+  check_flags(answer_to(rig, Corner::fl, 0.0), false, false, true, "30.001 ms");
 }
 
 TEST(ModuleFreshness, RackNeverHeardIsStale) {
-  check_flags(answer_to(rig, Corner::FL, 0.0), false, false, true, "no rack yet");
-  check_flags(answer_to(rig, Corner::RL, 0.0), true, false, false, "rear without a rack");
+  check_flags(answer_to(rig, Corner::fl, 0.0), false, false, true, "no rack yet");
+  check_flags(answer_to(rig, Corner::rl, 0.0), true, false, false, "rear without a rack");
 }
 
 TEST(ModuleFreshness, RackFaultStatusDoesNotKeepItFresh) {
@@ -121,20 +121,20 @@ TEST(ModuleFreshness, RackFaultStatusDoesNotKeepItFresh) {
     rig.clock.advance_ms(10);
     rig.rack(0.0, 7);  // fault
   }
-  check_flags(answer_to(rig, Corner::FL, 0.0), false, false, true, "rack faulty for 40 ms");
+  check_flags(answer_to(rig, Corner::fl, 0.0), false, false, true, "rack faulty for 40 ms");
   rig.rack(0.0);
-  check_flags(answer_to(rig, Corner::FL, 0.0), true, false, false, "rack OK again");
+  check_flags(answer_to(rig, Corner::fl, 0.0), true, false, false, "rack OK again");
 }
 
 TEST(ModuleFreshness, FaultStatusIsAnsweredInvalid) {
   rig.rack(0.0);
   const uint8_t faults[] = {7, 1, 128, 254};
   for (uint8_t status : faults) {
-    check_flags(answer_to(rig, Corner::FL, 10.0, status), false, true, false, "FL fault");
-    check_flags(answer_to(rig, Corner::RR, 10.0, status), false, true, false, "RR fault");
+    check_flags(answer_to(rig, Corner::fl, 10.0, status), false, true, false, "FL fault");
+    check_flags(answer_to(rig, Corner::rr, 10.0, status), false, true, false, "RR fault");
   }
-  check_flags(answer_to(rig, Corner::FL, 10.0), true, false, false, "FL OK again");
-  check_flags(answer_to(rig, Corner::RR, 10.0), true, false, false, "RR OK again");
+  check_flags(answer_to(rig, Corner::fl, 10.0), true, false, false, "FL OK again");
+  check_flags(answer_to(rig, Corner::rr, 10.0), true, false, false, "RR OK again");
   const kingpin::module::Counters& c = rig.module.counters();
   LONGS_EQUAL(c.rx, c.used + c.rejected());
   LONGS_EQUAL(0, c.rejected_crc + c.rejected_counter + c.rejected_dlc);
@@ -146,10 +146,10 @@ TEST(ModuleFreshness, FaultStatusIsAnsweredInvalid) {
 TEST(ModuleFreshness, SilentSensorReportsAt10Hz) {
   // 200 ms of normal operation: rack and FL every 10 ms.
   rig.rack(0.0);
-  rig.travel(Corner::FL, 1.0);
+  rig.travel(Corner::fl, 1.0);
   run_ticks(rig, 200, 10, 0, [&] {
     rig.rack(0.0);
-    rig.travel(Corner::FL, 1.0);
+    rig.travel(Corner::fl, 1.0);
   });
   LONGS_EQUAL(0, rig.module.counters().timeouts);
   const uint64_t last_answer = rig.clock.now;
@@ -183,10 +183,10 @@ TEST(ModuleFreshness, SilentSensorReportsAt10Hz) {
   // One timeout for the one sensor that went silent.
   LONGS_EQUAL(1, rig.module.counters().timeouts);
   // Back: answered at once, valid; the 10 Hz frames stop.
-  check_flags(answer_to(rig, Corner::FL, 1.0), true, false, false, "FL back");
+  check_flags(answer_to(rig, Corner::fl, 1.0), true, false, false, "FL back");
   const std::vector<Timed> after = run_ticks(rig, 500, 10, 0x220, [&] {
     rig.rack(0.0);
-    rig.travel(Corner::FL, 1.0);
+    rig.travel(Corner::fl, 1.0);
   });
   for (const Timed& t : after) CHECK(fake_bus::decode_alignment(t.f).valid);
   LONGS_EQUAL(50, after.size());
@@ -194,9 +194,9 @@ TEST(ModuleFreshness, SilentSensorReportsAt10Hz) {
 }
 
 TEST(ModuleFreshness, FreshSensorGetsNoTickFrames) {
-  rig.travel(Corner::RL, 0.0);
+  rig.travel(Corner::rl, 0.0);
   // RL every 10 ms for 300 ms: its only frames are the 30 answers, all valid.
-  const std::vector<Timed> rl = run_ticks(rig, 300, 10, 0x222, [&] { rig.travel(Corner::RL, 0.0); });
+  const std::vector<Timed> rl = run_ticks(rig, 300, 10, 0x222, [&] { rig.travel(Corner::rl, 0.0); });
   LONGS_EQUAL(30, rl.size());
   for (const Timed& t : rl) CHECK(fake_bus::decode_alignment(t.f).valid);
   // Then silent: tick-made frames, invalid.
@@ -207,7 +207,7 @@ TEST(ModuleFreshness, FreshSensorGetsNoTickFrames) {
 
 TEST(ModuleFreshness, TimeoutCountedOncePerSilence) {
   for (int round = 1; round <= 3; ++round) {
-    rig.travel(Corner::RL, 0.0);
+    rig.travel(Corner::rl, 0.0);
     rig.run_ms(20);
     LONGS_EQUAL(round - 1, rig.module.counters().timeouts);
     rig.run_ms(1000);  // silent

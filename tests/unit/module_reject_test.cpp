@@ -119,17 +119,17 @@ TEST_GROUP(ModuleRejection) {
   void setup() override {
     rig.configure_all();
     rig.rack(5.0);
-    rig.travel(Corner::FL, 10.0);
-    baseline = last_answer(rig, Corner::FL);
+    rig.travel(Corner::fl, 10.0);
+    baseline = last_answer(rig, Corner::fl);
     CHECK(baseline.a.valid);
   }
   // The next valid FL frame (travel 10, rack as at setup) answers exactly as
   // at setup: nothing rejected in between was used.
   void check_unchanged(const char* what) {
     const size_t before = rig.sink.frames.size();
-    rig.travel(Corner::FL, 10.0);
+    rig.travel(Corner::fl, 10.0);
     LONGS_EQUAL_TEXT(before + 2, rig.sink.frames.size(), what);
-    check_same(baseline, last_answer(rig, Corner::FL), what);
+    check_same(baseline, last_answer(rig, Corner::fl), what);
     check_balance(rig);
   }
 };
@@ -198,8 +198,8 @@ TEST(ModuleRejection, NotAvailableTravelOrStatus) {
   const size_t before = rig.sink.frames.size();
   rig.sensor(kFL, -32767);
   LONGS_EQUAL(before + 2, rig.sink.frames.size());
-  CHECK(last_answer(rig, Corner::FL).a.valid);
-  CHECK(last_answer(rig, Corner::FL).a.clamped);
+  CHECK(last_answer(rig, Corner::fl).a.valid);
+  CHECK(last_answer(rig, Corner::fl).a.clamped);
 }
 
 TEST(ModuleRejection, RejectedFramesDoNotKeepASensorFresh) {
@@ -212,18 +212,18 @@ TEST(ModuleRejection, RejectedFramesDoNotKeepASensorFresh) {
     rig.module.on_frame(next_frame(rig, 0x130, -32768));
     rig.module.on_frame(next_frame(rig, 0x130, fake_bus::raw_mm(5.0), 255));
   }
-  rig.travel(Corner::FL, 10.0);
-  const Answer x = last_answer(rig, Corner::FL);
+  rig.travel(Corner::fl, 10.0);
+  const Answer x = last_answer(rig, Corner::fl);
   CHECK_FALSE(x.a.valid);
   CHECK(x.a.rack_stale);
   // Same for a ride-height sensor: it times out and is reported silent.
   rig.rack(5.0);
-  rig.travel(Corner::RL, 0.0);
+  rig.travel(Corner::rl, 0.0);
   const uint32_t timeouts = rig.module.counters().timeouts;
   for (int i = 0; i < 5; ++i) {
     rig.clock.advance_ms(10);
     rig.rack(5.0);
-    rig.travel(Corner::FL, 10.0);  // FL stays fresh: only RL may time out
+    rig.travel(Corner::fl, 10.0);  // FL stays fresh: only RL may time out
     rig.module.on_frame(next_frame(rig, 0x122, -32768));
     CanFrame short_frame = next_frame(rig, 0x122, 0);
     short_frame.dlc = 6;
@@ -246,7 +246,7 @@ TEST(ModuleRejection, UnknownIdsAreIgnored) {
 
 TEST(ModuleRejection, UnconfiguredCornerIsIgnored) {
   Rig only_fl;
-  only_fl.module.set_corner(Corner::FL, &fake_bus::fs_setup().front);
+  only_fl.module.set_corner(Corner::fl, &fake_bus::fs_setup().front);
   only_fl.rack(0.0);
   const uint32_t others[] = {0x121, 0x122, 0x123};
   for (uint32_t id : others) {
@@ -273,11 +273,11 @@ TEST(ModuleRejection, CounterJumpCountsLostFrames) {
   c = static_cast<uint8_t>((c + 2) & 0x0Fu);
   const Counters before = rig.module.counters();
   const size_t frames = rig.sink.frames.size();
-  rig.travel(Corner::FL, 10.0);
+  rig.travel(Corner::fl, 10.0);
   LONGS_EQUAL(frames + 2, rig.sink.frames.size());
   LONGS_EQUAL(before.lost + 2, rig.module.counters().lost);
   LONGS_EQUAL(before.used + 1, rig.module.counters().used);
-  check_same(baseline, last_answer(rig, Corner::FL), "after a jump");
+  check_same(baseline, last_answer(rig, Corner::fl), "after a jump");
   // Rack: a jump of 15 (counter - 1) loses 14.
   uint8_t& r = rig.next_counter(0x130);
   r = static_cast<uint8_t>((r + 14) & 0x0Fu);
@@ -290,14 +290,14 @@ TEST(ModuleRejection, CounterJumpCountsLostFrames) {
 TEST(ModuleRejection, BalanceAfterAMixedSequence) {
   for (int n = 0; n < 50; ++n) {
     rig.rack(1.0 * n);
-    rig.travel(Corner::FR, -1.0 * n);
+    rig.travel(Corner::fr, -1.0 * n);
     rig.module.on_frame(next_frame(rig, 0x121, -32768));
     CanFrame f = next_frame(rig, 0x123, 5);
     f.data[0] ^= 0x55u;
     rig.module.on_frame(f);
     rig.module.on_frame(CanFrame{0x555, 8, {0, 0, 0, 0, 0, 0, 0, 0}});
     if (n % 7 == 0) rig.next_counter(0x122) = static_cast<uint8_t>(rig.next_counter(0x122) + 3);
-    rig.travel(Corner::RL, 2.0, n % 5 == 0 ? 9 : 0);
+    rig.travel(Corner::rl, 2.0, n % 5 == 0 ? 9 : 0);
     rig.clock.advance_ms(10);
     rig.module.tick();
     check_balance(rig);
@@ -310,10 +310,10 @@ TEST_GROUP(ModuleStatus) {
   // All sensors fresh: rack and four corners.
   void feed_all() {
     rig.rack(0.0);
-    rig.travel(Corner::FL, 0.0);
-    rig.travel(Corner::FR, 0.0);
-    rig.travel(Corner::RL, 0.0);
-    rig.travel(Corner::RR, 0.0);
+    rig.travel(Corner::fl, 0.0);
+    rig.travel(Corner::fr, 0.0);
+    rig.travel(Corner::rl, 0.0);
+    rig.travel(Corner::rr, 0.0);
   }
 };
 
@@ -361,14 +361,14 @@ TEST(ModuleStatus, ReportsTheCounters) {
   rig.module.on_frame(fake_bus::ref_sensor_frame(0x121, 0, 0, last));
   rig.module.on_frame(fake_bus::ref_sensor_frame(0x121, 0, 0, last));
   rig.next_counter(0x122) = static_cast<uint8_t>((rig.next_counter(0x122) + 3) & 0x0Fu);
-  rig.travel(Corner::RL, 0.0);
+  rig.travel(Corner::rl, 0.0);
   // Keep everything but RR fresh for 200 ms: RR (only) times out.
   for (int i = 0; i < 20; ++i) {
     rig.clock.advance_ms(10);
     rig.rack(0.0);
-    rig.travel(Corner::FL, 0.0);
-    rig.travel(Corner::FR, 0.0);
-    rig.travel(Corner::RL, 0.0);
+    rig.travel(Corner::fl, 0.0);
+    rig.travel(Corner::fr, 0.0);
+    rig.travel(Corner::rl, 0.0);
     rig.module.tick();
   }
   const std::vector<StatusMsg> all = statuses(rig);
@@ -393,14 +393,14 @@ TEST(ModuleStatus, CountersSaturateAt255) {
   LONGS_EQUAL(255, s.crc_errors);
   LONGS_EQUAL(0, s.counter_errors);
   // 300 repeats.
-  rig.travel(Corner::RL, 0.0);
+  rig.travel(Corner::rl, 0.0);
   const uint8_t last = static_cast<uint8_t>((rig.next_counter(0x122) + 15) & 0x0Fu);
   for (int i = 0; i < 300; ++i) rig.module.on_frame(fake_bus::ref_sensor_frame(0x122, 0, 0, last));
   // 100 jumps of 8: 700 lost.
-  rig.travel(Corner::RR, 0.0);
+  rig.travel(Corner::rr, 0.0);
   for (int i = 0; i < 100; ++i) {
     rig.next_counter(0x123) = static_cast<uint8_t>((rig.next_counter(0x123) + 7) & 0x0Fu);
-    rig.travel(Corner::RR, 0.0);
+    rig.travel(Corner::rr, 0.0);
   }
   s = status_now(rig);
   LONGS_EQUAL(255, s.crc_errors);
@@ -409,7 +409,7 @@ TEST(ModuleStatus, CountersSaturateAt255) {
   LONGS_EQUAL(700, rig.module.counters().lost);
   // 300 timeouts.
   for (int i = 0; i < 300; ++i) {
-    rig.travel(Corner::RL, 0.0);
+    rig.travel(Corner::rl, 0.0);
     rig.run_ms(50);
   }
   CHECK(rig.module.counters().timeouts >= 300);
@@ -438,9 +438,9 @@ TEST(ModuleStatus, State) {
   for (int i = 0; i < 10; ++i) {
     rig.clock.advance_ms(10);
     rig.rack(0.0);
-    rig.travel(Corner::FL, 0.0);
-    rig.travel(Corner::FR, 0.0);
-    rig.travel(Corner::RL, 0.0);
+    rig.travel(Corner::fl, 0.0);
+    rig.travel(Corner::fr, 0.0);
+    rig.travel(Corner::rl, 0.0);
     rig.module.tick();
   }
   LONGS_EQUAL(2, statuses(rig).back().state);  // degraded
@@ -455,17 +455,17 @@ TEST(ModuleStatus, State) {
   for (int i = 0; i < 10; ++i) {
     rig.clock.advance_ms(10);
     feed_all();
-    rig.travel(Corner::RR, 0.0, 7);
+    rig.travel(Corner::rr, 0.0, 7);
     rig.module.tick();
   }
   LONGS_EQUAL(2, statuses(rig).back().state);
   // The rack silent: the front corners are invalid.
   for (int i = 0; i < 10; ++i) {
     rig.clock.advance_ms(10);
-    rig.travel(Corner::FL, 0.0);
-    rig.travel(Corner::FR, 0.0);
-    rig.travel(Corner::RL, 0.0);
-    rig.travel(Corner::RR, 0.0);
+    rig.travel(Corner::fl, 0.0);
+    rig.travel(Corner::fr, 0.0);
+    rig.travel(Corner::rl, 0.0);
+    rig.travel(Corner::rr, 0.0);
     rig.module.tick();
   }
   LONGS_EQUAL(2, statuses(rig).back().state);
@@ -474,7 +474,7 @@ TEST(ModuleStatus, State) {
 TEST(ModuleStatus, RefusedFramesAreCountedAndTheModuleCarriesOn) {
   rig.rack(0.0);
   rig.sink.refuse = true;
-  rig.travel(Corner::FL, 10.0);
+  rig.travel(Corner::fl, 10.0);
   LONGS_EQUAL(2, rig.module.counters().tx_failed);
   LONGS_EQUAL(0, rig.module.counters().tx);
   rig.module.tick();  // ModuleStatus and the silent corners' frames: refused too
@@ -484,11 +484,11 @@ TEST(ModuleStatus, RefusedFramesAreCountedAndTheModuleCarriesOn) {
   CHECK(rig.sink.frames.empty());
   rig.sink.refuse = false;
   rig.rack(0.0);
-  rig.travel(Corner::FL, 10.0);
+  rig.travel(Corner::fl, 10.0);
   LONGS_EQUAL(2, rig.sink.frames.size());
   LONGS_EQUAL(2, rig.module.counters().tx);
   LONGS_EQUAL(failed, rig.module.counters().tx_failed);
-  const Answer x = last_answer(rig, Corner::FL);
+  const Answer x = last_answer(rig, Corner::fl);
   CHECK(x.a.valid);
   for (const CanFrame& f : rig.sink.frames) CHECK(fake_bus::ref_e2e_ok(f));
   rig.run_ms(200);

@@ -90,8 +90,8 @@ TEST(ModuleRobustness, RandomFrames) {
   Rig full;
   full.configure_all();
   Rig partial;  // FL and RR only
-  partial.module.set_corner(Corner::FL, &fake_bus::fs_setup().front);
-  partial.module.set_corner(Corner::RR, &fake_bus::fs_setup().rear);
+  partial.module.set_corner(Corner::fl, &fake_bus::fs_setup().front);
+  partial.module.set_corner(Corner::rr, &fake_bus::fs_setup().rear);
   Rig none;
   Rig* rigs[] = {&full, &partial, &none};
   Checker checkers[3];
@@ -149,9 +149,9 @@ TEST(ModuleRobustness, RandomFrames) {
   full.module.tick();
   full.sink.frames.clear();
   full.rack(0.0);
-  full.travel(Corner::FL, 0.0);  // first after a timeout, or a jump: accepted
+  full.travel(Corner::fl, 0.0);  // first after a timeout, or a jump: accepted
   full.rack(0.0);
-  full.travel(Corner::FL, 0.0);
+  full.travel(Corner::fl, 0.0);
   const std::vector<CanFrame> al = full.sink.with_id(0x220);
   LONGS_EQUAL(2, al.size());
   const fake_bus::AlignmentMsg a = fake_bus::decode_alignment(al.back());

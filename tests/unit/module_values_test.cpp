@@ -147,12 +147,12 @@ TEST(ModuleValues, ValidRideHeightIsAnsweredAtOnceWithExactlyTwoFrames) {
   rig.rack(0.0);
   CHECK(rig.sink.frames.empty());  // the rack alone is not answered
   const size_t before = rig.sink.frames.size();
-  rig.travel(Corner::FL, 10.0);
+  rig.travel(Corner::fl, 10.0);
   LONGS_EQUAL(2, rig.sink.frames.size() - before);
-  const Answer x = take_answer(rig, before, Corner::FL);
+  const Answer x = take_answer(rig, before, Corner::fl);
   check_flags(x, true, false, false, false, "FL");
   // Same for every corner, with its own IDs.
-  const Corner corners[] = {Corner::FR, Corner::RL, Corner::RR};
+  const Corner corners[] = {Corner::fr, Corner::rl, Corner::rr};
   for (Corner c : corners) {
     const size_t b = rig.sink.frames.size();
     rig.travel(c, -5.0);
@@ -164,10 +164,10 @@ TEST(ModuleValues, ValidRideHeightIsAnsweredAtOnceWithExactlyTwoFrames) {
 TEST(ModuleValues, OutputCountersCountPerMessage) {
   std::vector<uint8_t> al, st;
   for (int n = 0; n < 40; ++n) {
-    const Answer x = ask(rig, Corner::FL, -20.0 + n, 1.0);
+    const Answer x = ask(rig, Corner::fl, -20.0 + n, 1.0);
     al.push_back(x.a.counter);
     st.push_back(x.s.counter);
-    ask_no_rack(rig, Corner::RL, 3.0);  // another corner's messages count apart
+    ask_no_rack(rig, Corner::rl, 3.0);  // another corner's messages count apart
   }
   for (size_t i = 1; i < al.size(); ++i) {
     LONGS_EQUAL((al[i - 1] + 1) % 16, al[i]);
@@ -185,7 +185,7 @@ TEST(ModuleValues, FrontLeftMatchesTheDoubleEngine) {
   const double racks[] = {-20.0, -13.57, -5.0, 0.0, 2.46, 11.11, 19.99, 20.0};
   for (double t : travels) {
     for (double r : racks) {
-      const Answer x = ask(rig, Corner::FL, t, r);
+      const Answer x = ask(rig, Corner::fl, t, r);
       check_flags(x, true, false, false, false, at(t, r));
       check_exact(x, fake_bus::exact(s.front_linkage, t, r), "FL " + at(t, r));
     }
@@ -204,8 +204,8 @@ TEST(ModuleValues, CarriesTheTablesEstimateExactly) {
     const size_t before = rig.sink.frames.size();
     rig.sensor(fake_bus::id_of(fake_bus::kRideHeight, c), travel);
     const Answer x = take_answer(rig, before, c);
-    const bool front = c == Corner::FL || c == Corner::FR;
-    const int32_t seen_rack = c == Corner::FR ? -rack : rack;
+    const bool front = c == Corner::fl || c == Corner::fr;
+    const int32_t seen_rack = c == Corner::fr ? -rack : rack;
     check_carries_estimate(x, front ? s.front : s.rear, travel, front ? seen_rack : 0,
                            "corner " + std::to_string(static_cast<int>(c)) + " " + at(travel / 100.0, rack / 100.0));
   }
@@ -219,8 +219,8 @@ TEST(ModuleValues, FrontRightSeesTheMirroredRack) {
   const double racks[] = {-18.0, -6.5, 0.0, 3.33, 15.0};
   for (double t : travels) {
     for (double r : racks) {
-      const Answer fr = ask(rig, Corner::FR, t, r);
-      const Answer fl = ask(rig, Corner::FL, t, -r);
+      const Answer fr = ask(rig, Corner::fr, t, r);
+      const Answer fl = ask(rig, Corner::fl, t, -r);
       check_flags(fr, true, false, false, false, "FR " + at(t, r));
       check_same_values(fl, fr, "FR at r vs FL at -r, " + at(t, r));
       check_exact(fr, fake_bus::exact(s.front_linkage, t, -r), "FR " + at(t, r));
@@ -229,9 +229,9 @@ TEST(ModuleValues, FrontRightSeesTheMirroredRack) {
   // Rack toward the left: the left tie-rod inner moves outboard (toe out on
   // this front-steer corner), the right one inboard (toe in): both wheels
   // point the same way.
-  const Answer fl = ask(rig, Corner::FL, 0.0, 10.0);
-  const Answer fr = ask(rig, Corner::FR, 0.0, 10.0);
-  const Answer straight = ask(rig, Corner::FL, 0.0, 0.0);
+  const Answer fl = ask(rig, Corner::fl, 0.0, 10.0);
+  const Answer fr = ask(rig, Corner::fr, 0.0, 10.0);
+  const Answer straight = ask(rig, Corner::fl, 0.0, 0.0);
   CHECK(fl.a.toe_deg < straight.a.toe_deg - 1.0);
   CHECK(fr.a.toe_deg > straight.a.toe_deg + 1.0);
 }
@@ -241,76 +241,76 @@ TEST(ModuleValues, RearCornersIgnoreTheRack) {
   const double travels[] = {-60.0, -33.3, 0.0, 14.14, 59.0};
   for (double t : travels) {
     // No rack ever: still valid, not stale.
-    const Answer none = ask_no_rack(rig, Corner::RL, t);
+    const Answer none = ask_no_rack(rig, Corner::rl, t);
     check_flags(none, true, false, false, false, "RL no rack " + at(t, 0));
     check_exact(none, fake_bus::exact(s.rear_linkage, t, 0.0), "RL " + at(t, 0));
-    const Answer rr = ask_no_rack(rig, Corner::RR, t);
+    const Answer rr = ask_no_rack(rig, Corner::rr, t);
     check_same_values(none, rr, "RR vs RL " + at(t, 0));
     check_flags(rr, true, false, false, false, "RR no rack");
   }
   const double racks[] = {-19.0, 0.0, 7.0, 30.0};
   for (double r : racks) {
-    const Answer rl = ask(rig, Corner::RL, 12.0, r);
-    const Answer rr = ask(rig, Corner::RR, 12.0, r);
+    const Answer rl = ask(rig, Corner::rl, 12.0, r);
+    const Answer rr = ask(rig, Corner::rr, 12.0, r);
     check_flags(rl, true, false, false, false, "RL " + at(12, r));
     check_flags(rr, true, false, false, false, "RR " + at(12, r));
-    check_same_values(ask_no_rack(rig, Corner::RL, 12.0), rl, "RL rack independent");
+    check_same_values(ask_no_rack(rig, Corner::rl, 12.0), rl, "RL rack independent");
     check_same_values(rl, rr, "RR vs RL");
   }
   // A stale rack does not matter either.
   rig.clock.advance_ms(500);
   rig.module.tick();
-  const Answer late = ask_no_rack(rig, Corner::RL, 12.0);
+  const Answer late = ask_no_rack(rig, Corner::rl, 12.0);
   check_flags(late, true, false, false, false, "RL with a stale rack");
 }
 
 TEST(ModuleValues, TravelOutsideTheDomainGivesTheEdge) {
   const fake_bus::FsSetup& s = fake_bus::fs_setup();
-  const Answer edge_hi = ask(rig, Corner::FL, s.travel_max, 4.0);
+  const Answer edge_hi = ask(rig, Corner::fl, s.travel_max, 4.0);
   check_flags(edge_hi, true, false, false, false, "at the upper edge (inside)");
-  const Answer above = ask(rig, Corner::FL, s.travel_max + 15.0, 4.0);
+  const Answer above = ask(rig, Corner::fl, s.travel_max + 15.0, 4.0);
   check_flags(above, true, false, true, false, "above the domain");
   check_same_values(edge_hi, above, "above the domain");
   check_exact(above, fake_bus::exact(s.front_linkage, s.travel_max, 4.0), "edge");
 
-  const Answer edge_lo = ask(rig, Corner::FL, s.travel_min, -4.0);
-  const Answer below = ask(rig, Corner::FL, s.travel_min - 200.0, -4.0);
+  const Answer edge_lo = ask(rig, Corner::fl, s.travel_min, -4.0);
+  const Answer below = ask(rig, Corner::fl, s.travel_min - 200.0, -4.0);
   check_flags(edge_lo, true, false, false, false, "at the lower edge");
   check_flags(below, true, false, true, false, "below the domain");
   check_same_values(edge_lo, below, "below the domain");
 
   // Rear: the same with its own domain.
-  const Answer rear_edge = ask_no_rack(rig, Corner::RR, s.rear_travel_max);
-  const Answer rear_above = ask_no_rack(rig, Corner::RR, 300.0);
+  const Answer rear_edge = ask_no_rack(rig, Corner::rr, s.rear_travel_max);
+  const Answer rear_above = ask_no_rack(rig, Corner::rr, 300.0);
   check_flags(rear_edge, true, false, false, false, "rear edge");
   check_flags(rear_above, true, false, true, false, "rear above");
   check_same_values(rear_edge, rear_above, "rear above");
   // Extreme raw travel values (not 0x8000): still the edge, still valid.
-  const Answer far = ask(rig, Corner::FL, 327.67, 0.0);
-  const Answer far_low = ask(rig, Corner::FL, -327.67, 0.0);
+  const Answer far = ask(rig, Corner::fl, 327.67, 0.0);
+  const Answer far_low = ask(rig, Corner::fl, -327.67, 0.0);
   check_flags(far, true, false, true, false, "327.67 mm");
   check_flags(far_low, true, false, true, false, "-327.67 mm");
-  check_same_values(ask(rig, Corner::FL, s.travel_max, 0.0), far, "327.67 mm");
-  check_same_values(ask(rig, Corner::FL, s.travel_min, 0.0), far_low, "-327.67 mm");
+  check_same_values(ask(rig, Corner::fl, s.travel_max, 0.0), far, "327.67 mm");
+  check_same_values(ask(rig, Corner::fl, s.travel_min, 0.0), far_low, "-327.67 mm");
 }
 
 TEST(ModuleValues, RackOutsideTheDomainGivesTheEdge) {
   const fake_bus::FsSetup& s = fake_bus::fs_setup();
-  const Answer edge = ask(rig, Corner::FL, 10.0, s.rack_max);
+  const Answer edge = ask(rig, Corner::fl, 10.0, s.rack_max);
   check_flags(edge, true, false, false, false, "rack at the edge");
-  const Answer beyond = ask(rig, Corner::FL, 10.0, s.rack_max + 5.0);
+  const Answer beyond = ask(rig, Corner::fl, 10.0, s.rack_max + 5.0);
   check_flags(beyond, true, false, true, false, "rack beyond");
   check_same_values(edge, beyond, "rack beyond");
   check_exact(beyond, fake_bus::exact(s.front_linkage, 10.0, s.rack_max), "rack edge");
-  const Answer low = ask(rig, Corner::FL, 10.0, -300.0);
+  const Answer low = ask(rig, Corner::fl, 10.0, -300.0);
   check_flags(low, true, false, true, false, "rack far below");
-  check_same_values(ask(rig, Corner::FL, 10.0, s.rack_min), low, "rack far below");
+  check_same_values(ask(rig, Corner::fl, 10.0, s.rack_min), low, "rack far below");
   // FR at -25 sees +25: beyond its upper edge.
-  const Answer fr = ask(rig, Corner::FR, 10.0, -(s.rack_max + 5.0));
+  const Answer fr = ask(rig, Corner::fr, 10.0, -(s.rack_max + 5.0));
   check_flags(fr, true, false, true, false, "FR mirrored rack beyond");
   check_same_values(edge, fr, "FR mirrored rack beyond");
   // Both travel and rack outside: the corner of the domain.
-  const Answer both = ask(rig, Corner::FL, 100.0, -100.0);
+  const Answer both = ask(rig, Corner::fl, 100.0, -100.0);
   check_flags(both, true, false, true, false, "both outside");
-  check_same_values(ask(rig, Corner::FL, s.travel_max, s.rack_min), both, "both outside");
+  check_same_values(ask(rig, Corner::fl, s.travel_max, s.rack_min), both, "both outside");
 }
