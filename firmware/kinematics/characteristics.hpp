@@ -72,20 +72,21 @@ struct Characteristics : Alignment<T> {
   T trail_heading_mm;
 };
 
-// The damper's moving end at pose p: rigid with its wishbone.
+// The damper's moving end at pose p: rigid with the wishbone that carries it.
 template <typename T>
 constexpr Vec3<T> damper_arm_point(const Linkage<T>& k, const Pose<T>& p) {
-  const CornerGeometry<T>& g = k.geometry;
-  const bool upper = g.damper.arm == DamperArm::upper;
-  const Vec3<T>& front = upper ? g.points.upper_front : g.points.lower_front;
-  const Vec3<T>& rear = upper ? g.points.upper_rear : g.points.lower_rear;
-  return front + body_point(k.damper_arm, rear - front, (upper ? p.ubj : p.lbj) - front);
+  const Hardpoints<T>& h = k.geometry.points;
+  const Arm& arm = arm_of(k.geometry.damper_carrier);
+  const Vec3<T>& front = h.at(arm.front);
+  const Vec3<T>& rear = h.at(arm.rear);
+  return front + body_point(k.damper_arm, rear - front,
+                            detail::block(p, detail::block_of(arm.joint)) - front);
 }
 
 // The damper's length at pose p (chassis mount to arm point), mm.
 template <typename T>
 constexpr T damper_length(const Linkage<T>& k, const Pose<T>& p) {
-  return Math<T>::sqrt(norm2(damper_arm_point(k, p) - k.geometry.damper.chassis));
+  return Math<T>::sqrt(norm2(damper_arm_point(k, p) - k.geometry.points.at(PointId::damper_chassis)));
 }
 
 // The damper length's change along a pose rate (pose_rates.hpp): the arm
@@ -93,16 +94,17 @@ constexpr T damper_length(const Linkage<T>& k, const Pose<T>& p) {
 template <typename T>
 constexpr T damper_rate(const Linkage<T>& k, const Pose<T>& p, const Pose<T>& rate) {
   const T zero = Math<T>::from_int(0);
-  const CornerGeometry<T>& g = k.geometry;
-  const bool upper = g.damper.arm == DamperArm::upper;
-  const Vec3<T>& front = upper ? g.points.upper_front : g.points.lower_front;
-  const Vec3<T>& rear = upper ? g.points.upper_rear : g.points.lower_rear;
-  const Vec3<T>& joint = upper ? p.ubj : p.lbj;
-  const Vec3<T> d_joint = upper ? rate.ubj : rate.lbj;
+  const Hardpoints<T>& h = k.geometry.points;
+  const Arm& arm = arm_of(k.geometry.damper_carrier);
+  const Vec3<T>& front = h.at(arm.front);
+  const Vec3<T>& rear = h.at(arm.rear);
+  const int joint_block = detail::block_of(arm.joint);
+  const Vec3<T>& joint = detail::block(p, joint_block);
+  const Vec3<T> d_joint = detail::block(rate, joint_block);
   // Only v = joint - front moves.
   const Vec3<T> d_arm =
       body_point_change(k.damper_arm, rear - front, joint - front, {zero, zero, zero}, d_joint);
-  const Vec3<T> along = damper_arm_point(k, p) - g.damper.chassis;
+  const Vec3<T> along = damper_arm_point(k, p) - h.at(PointId::damper_chassis);
   return dot(along, d_arm) / Math<T>::sqrt(norm2(along));
 }
 
@@ -242,9 +244,9 @@ constexpr Characteristics<T> characteristics_at(const Linkage<T>& k, const Pose<
 
   using detail::Cut;
   const detail::PlaneLine<T> upper_front_view =
-      detail::plane_cut(h.upper_front, h.upper_rear, p.ubj, Cut::z, cp.z);
+      detail::plane_cut(h.at(PointId::upper_front), h.at(PointId::upper_rear), p.ubj, Cut::z, cp.z);
   c.front_view_ic = detail::intersect(
-      upper_front_view, detail::plane_cut(h.lower_front, h.lower_rear, p.lbj, Cut::z, cp.z));
+      upper_front_view, detail::plane_cut(h.at(PointId::lower_front), h.at(PointId::lower_rear), p.lbj, Cut::z, cp.z));
   c.front_view_parallel = {false, zero, zero};
   if (!c.front_view_ic.present) c.front_view_parallel = detail::line_direction(upper_front_view);
   // The roll centre of a symmetric axle: where the line CP -> IC meets the
@@ -262,9 +264,9 @@ constexpr Characteristics<T> characteristics_at(const Linkage<T>& k, const Pose<
     }
   }
   const detail::PlaneLine<T> upper_side_view =
-      detail::plane_cut(h.upper_front, h.upper_rear, p.ubj, Cut::x, cp.x);
+      detail::plane_cut(h.at(PointId::upper_front), h.at(PointId::upper_rear), p.ubj, Cut::x, cp.x);
   c.side_view_ic = detail::intersect(
-      upper_side_view, detail::plane_cut(h.lower_front, h.lower_rear, p.lbj, Cut::x, cp.x));
+      upper_side_view, detail::plane_cut(h.at(PointId::lower_front), h.at(PointId::lower_rear), p.lbj, Cut::x, cp.x));
   c.side_view_parallel = {false, zero, zero};
   if (!c.side_view_ic.present) c.side_view_parallel = detail::line_direction(upper_side_view);
 
@@ -276,12 +278,12 @@ constexpr Characteristics<T> characteristics_at(const Linkage<T>& k, const Pose<
   c.scrub_heading_mm = (c.scrub_mm * s.x - c.trail_mm * s.z) / q;
   c.trail_heading_mm = (c.scrub_mm * s.z + c.trail_mm * s.x) / q;
 
-  c.upper = detail::arm_angles(h.upper_front, h.upper_rear, p.ubj);
-  c.lower = detail::arm_angles(h.lower_front, h.lower_rear, p.lbj);
+  c.upper = detail::arm_angles(h.at(PointId::upper_front), h.at(PointId::upper_rear), p.ubj);
+  c.lower = detail::arm_angles(h.at(PointId::lower_front), h.at(PointId::lower_rear), p.lbj);
   c.motion_ratio = {false, zero, zero};
   if (g.has_damper) c.motion_ratio = detail::motion_ratio(k, p, t.rack);
 
-  T worst = Math<T>::abs(c.wheel_centre.y - (h.wheel_centre.y + t.travel));
+  T worst = Math<T>::abs(c.wheel_centre.y - (h.at(kHeight.point).y + t.travel));
   for (int i = 0; i < kDistanceResiduals; ++i) {
     const T e = detail::distance_error(detail::residual_vector(k, p, i, t.rack),
                                        k.length[i]);

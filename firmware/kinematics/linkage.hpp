@@ -1,9 +1,9 @@
 // The constraint model of a double A-arm corner: what stays fixed as the
 // wheel moves, written as residuals of the nine unknown coordinates
-// x = (UBJ, LBJ, TRO). Built once per geometry by make_linkage(), which also
-// rejects geometries that cannot be solved.
+// x = (UBJ, LBJ, TRO), the points kUnknowns names. Built once per geometry
+// by make_linkage(), which also rejects geometries that cannot be solved.
 //
-// Residuals, all in millimetres:
+// Residuals, all in millimetres, as kDistances and kHeight list them:
 //   r0, r1  UBJ to upper_front, upper_rear  (UBJ on its arm circle)
 //   r2, r3  LBJ to lower_front, lower_rear  (LBJ on its arm circle)
 //   r4      UBJ to LBJ                       (upright)
@@ -13,6 +13,11 @@
 // A distance residual is (|p - q|^2 - L^2) / (2L): it equals |p - q| - L to
 // first order, and its gradient is the unit vector (p - q) / L, so every
 // Jacobian entry of r0..r7 lies in [-1, 1] — well scaled for fixed point.
+//
+// Dependent mechanisms (the next issue's rocker, and what it carries) do
+// not enter these residuals: each is solved after the corner's 9 x 9 solve
+// from the upright's and arms' pose, like the damper's arm point
+// (characteristics.hpp), so the real-time solve keeps its size and bounds.
 #pragma once
 
 #include "kinematics/body_frame.hpp"
@@ -24,6 +29,34 @@ namespace kingpin {
 
 constexpr int kUnknowns = 9;         // UBJ, LBJ, TRO coordinates
 constexpr int kDistanceResiduals = 8;  // r0..r7
+
+// The solved points, in the order of their unknown blocks (x, y, z each).
+constexpr int kUnknownBlocks = 3;
+constexpr PointId kUnknownPoints[kUnknownBlocks] = {
+    PointId::upper_ball_joint, PointId::lower_ball_joint, PointId::tie_rod_outer};
+
+// A distance constraint: `first`, a solved point, stays at its design
+// distance from `second`, another solved point or a chassis (or rack) point.
+struct DistanceConstraint {
+  PointId first;
+  PointId second;
+};
+constexpr DistanceConstraint kDistances[kDistanceResiduals] = {
+    {PointId::upper_ball_joint, PointId::upper_front},
+    {PointId::upper_ball_joint, PointId::upper_rear},
+    {PointId::lower_ball_joint, PointId::lower_front},
+    {PointId::lower_ball_joint, PointId::lower_rear},
+    {PointId::upper_ball_joint, PointId::lower_ball_joint},
+    {PointId::tie_rod_outer, PointId::upper_ball_joint},
+    {PointId::tie_rod_outer, PointId::lower_ball_joint},
+    {PointId::tie_rod_outer, PointId::tie_rod_inner}};
+
+// The height constraint r8: `point`, rigid with the upright, at its design
+// height plus the target's travel.
+struct HeightConstraint {
+  PointId point;
+};
+constexpr HeightConstraint kHeight = {PointId::wheel_centre};
 
 template <typename T>
 struct Pose {
@@ -46,7 +79,7 @@ struct Linkage {
   T length[kDistanceResiduals];       // design lengths, mm
   T length_sq[kDistanceResiduals];    // length * length, mm^2
   T inv_length[kDistanceResiduals];   // 1 / length
-  BodyCoefficients<T> wheel_centre;   // WC - LBJ in (UBJ-LBJ, TRO-LBJ, w)
+  BodyCoefficients<T> wheel_centre;   // kHeight's point (WC) - LBJ in (UBJ-LBJ, TRO-LBJ, w)
   BodyCoefficients<T> spin_axis;      // spin axis in the same basis
   BodyCoefficients<T> damper_arm;     // arm point - pivot in the arm's basis
 };
@@ -79,7 +112,7 @@ struct GeometryCheck {
 
 template <typename T>
 constexpr Vec3<T> rack_inner(const Linkage<T>& k, const T& rack) {
-  return k.geometry.points.tie_rod_inner + rack * k.geometry.rack_axis;
+  return k.geometry.points.at(PointId::tie_rod_inner) + rack * k.geometry.rack_axis;
 }
 
 template <typename T>
@@ -100,39 +133,58 @@ constexpr T distance_residual(const Vec3<T>& d, const T& length_sq,
   return Half<T>::of((norm2(d) - length_sq) * inv_length);
 }
 
-// The two points each distance residual joins. Unknown blocks are 0 (UBJ),
-// 1 (LBJ), 2 (TRO); kFixed marks a chassis point.
+// The unknown block of a solved point (0 UBJ, 1 LBJ, 2 TRO), kFixed for
+// any other.
 constexpr int kFixed = -1;
+constexpr int block_of(PointId id) {
+  for (int b = 0; b < kUnknownBlocks; ++b)
+    if (kUnknownPoints[b] == id) return b;
+  return kFixed;
+}
+
+// What each distance residual joins, resolved from kDistances and kPoints
+// at compile time so the solve reads one small table: the unknown blocks
+// (second is kFixed for a chassis or rack point) and, for a fixed end, the
+// point and whether the rack carries it.
 struct Joins {
-  int first;   // unknown block
-  int second;  // unknown block or kFixed
+  signed char first;
+  signed char second;
+  bool on_rack;
+  PointId fixed;
 };
-constexpr Joins kJoins[kDistanceResiduals] = {
-    {0, kFixed}, {0, kFixed}, {1, kFixed}, {1, kFixed},
-    {0, 1},      {2, 0},      {2, 1},      {2, kFixed}};
+struct JoinTable {
+  Joins of[kDistanceResiduals];
+};
+constexpr JoinTable make_joins() {
+  JoinTable t = {};
+  for (int i = 0; i < kDistanceResiduals; ++i) {
+    const DistanceConstraint& c = kDistances[i];
+    t.of[i] = {static_cast<signed char>(block_of(c.first)), static_cast<signed char>(block_of(c.second)),
+               kPoints[index_of(c.second)].body == Body::rack, c.second};
+  }
+  return t;
+}
+constexpr JoinTable kJoins = make_joins();
+constexpr const Joins& joins(int residual) { return kJoins.of[residual]; }
 
 template <typename T>
 constexpr const Vec3<T>& block(const Pose<T>& p, int b) {
   return b == 0 ? p.ubj : (b == 1 ? p.lbj : p.tro);
 }
 
+// The fixed end of residual i (second is kFixed): a chassis point, or the
+// rack's point moved by `rack`.
 template <typename T>
 constexpr Vec3<T> fixed_end(const Linkage<T>& k, int residual, const T& rack) {
-  const Hardpoints<T>& h = k.geometry.points;
-  switch (residual) {
-    case 0: return h.upper_front;
-    case 1: return h.upper_rear;
-    case 2: return h.lower_front;
-    case 3: return h.lower_rear;
-    default: return rack_inner(k, rack);
-  }
+  const Joins& j = joins(residual);
+  return j.on_rack ? rack_inner(k, rack) : k.geometry.points.at(j.fixed);
 }
 
 // Vector from the second end to the first of residual i.
 template <typename T>
 constexpr Vec3<T> residual_vector(const Linkage<T>& k, const Pose<T>& p,
                                   int i, const T& rack) {
-  const Joins j = kJoins[i];
+  const Joins& j = joins(i);
   const Vec3<T>& a = block(p, j.first);
   return j.second == kFixed ? a - fixed_end(k, i, rack) : a - block(p, j.second);
 }
@@ -148,7 +200,7 @@ constexpr void residuals(const Linkage<T>& k, const Pose<T>& p,
                                      k.length_sq[i], k.inv_length[i]);
   }
   const T wheel_centre_y = p.lbj.y + body_point_height(k.wheel_centre, p.ubj - p.lbj, p.tro - p.lbj);
-  r[8] = wheel_centre_y - (k.geometry.points.wheel_centre.y + t.travel);
+  r[8] = wheel_centre_y - (k.geometry.points.at(kHeight.point).y + t.travel);
 }
 
 // Jacobian dr/dx at pose p (rows: residuals, columns: UBJ xyz, LBJ xyz, TRO xyz).
@@ -159,7 +211,7 @@ constexpr void jacobian(const Linkage<T>& k, const Pose<T>& p, const T& rack,
   for (int i = 0; i < kUnknowns; ++i)
     for (int c = 0; c < kUnknowns; ++c) jac[i][c] = zero;
   for (int i = 0; i < kDistanceResiduals; ++i) {
-    const detail::Joins j = detail::kJoins[i];
+    const detail::Joins& j = detail::joins(i);
     const Vec3<T> g = k.inv_length[i] * detail::residual_vector(k, p, i, rack);
     const T gc[3] = {g.x, g.y, g.z};
     for (int c = 0; c < 3; ++c) {
@@ -185,7 +237,7 @@ constexpr void jacobian(const Linkage<T>& k, const Pose<T>& p, const T& rack,
 template <typename T>
 constexpr Pose<T> design_pose(const Linkage<T>& k) {
   const Hardpoints<T>& h = k.geometry.points;
-  return {h.upper_ball_joint, h.lower_ball_joint, h.tie_rod_outer};
+  return {h.at(kUnknownPoints[0]), h.at(kUnknownPoints[1]), h.at(kUnknownPoints[2])};
 }
 
 }  // namespace kingpin

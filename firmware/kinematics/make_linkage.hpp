@@ -48,14 +48,13 @@ constexpr bool within_range(const T& c) {
 // before anything is computed from them.
 template <typename T>
 constexpr GeometryCheck<T> check_range(const CornerGeometry<T>& g) {
-  const int count = g.has_damper ? kHardpointCount + 2 : kHardpointCount;
+  const int count = g.has_damper ? kPointCount : kHardpointCount;
   for (int i = 0; i < count; ++i) {
-    const Vec3<T>& p = i < kHardpointCount ? g.points[i]
-                       : (i == kHardpointCount ? g.damper.chassis : g.damper.arm_point);
+    const PointId id = static_cast<PointId>(i);  // kPoints[i].id
+    const Vec3<T>& p = g.points.at(id);
     const T c[3] = {p.x, p.y, p.z};
     for (const T& v : c)
-      if (!within_range(v))
-        return fault(GeometryFault::out_of_range, static_cast<PointId>(i), static_cast<PointId>(i), v);
+      if (!within_range(v)) return fault(GeometryFault::out_of_range, id, id, v);
   }
   return fault(GeometryFault::none, PointId::upper_front, PointId::upper_front, Math<T>::from_int(0));
 }
@@ -73,28 +72,24 @@ constexpr GeometryCheck<T> check_points(const CornerGeometry<T>& g) {
   const Hardpoints<T>& h = g.points;
   for (int a = 0; a < kHardpointCount; ++a)
     for (int b = a + 1; b < kHardpointCount; ++b) {
-      const T d = Math<T>::sqrt(norm2(h[a] - h[b]));
-      if (!(d >= min_sep))
-        return fault(GeometryFault::coincident_points, static_cast<PointId>(a),
-                     static_cast<PointId>(b), d);
+      const PointId pa = static_cast<PointId>(a);  // kPoints[a].id
+      const PointId pb = static_cast<PointId>(b);
+      const T d = Math<T>::sqrt(norm2(h.at(pa) - h.at(pb)));
+      if (!(d >= min_sep)) return fault(GeometryFault::coincident_points, pa, pb, d);
     }
-  const T du = distance_from_line(h.upper_ball_joint, h.upper_front, h.upper_rear);
-  if (!(du >= min_sep))
-    return fault(GeometryFault::ball_joint_on_axis, PointId::upper_ball_joint,
-                 PointId::upper_front, du);
-  const T dl = distance_from_line(h.lower_ball_joint, h.lower_front, h.lower_rear);
-  if (!(dl >= min_sep))
-    return fault(GeometryFault::ball_joint_on_axis, PointId::lower_ball_joint,
-                 PointId::lower_front, dl);
-  const T dt = distance_from_line(h.tie_rod_outer, h.lower_ball_joint,
-                                  h.upper_ball_joint);
+  for (const Arm& arm : kArms) {
+    const T d = distance_from_line(h.at(arm.joint), h.at(arm.front), h.at(arm.rear));
+    if (!(d >= min_sep)) return fault(GeometryFault::ball_joint_on_axis, arm.joint, arm.front, d);
+  }
+  const Vec3<T>& ubj = h.at(PointId::upper_ball_joint);
+  const Vec3<T>& lbj = h.at(PointId::lower_ball_joint);
+  const T dt = distance_from_line(h.at(PointId::tie_rod_outer), lbj, ubj);
   if (!(dt >= min_sep))
     return fault(GeometryFault::upright_degenerate, PointId::tie_rod_outer,
                  PointId::upper_ball_joint, dt);
-  if (!(h.upper_ball_joint.y > h.lower_ball_joint.y))
+  if (!(ubj.y > lbj.y))
     return fault(GeometryFault::steering_axis_downward,
-                 PointId::upper_ball_joint, PointId::lower_ball_joint,
-                 h.upper_ball_joint.y - h.lower_ball_joint.y);
+                 PointId::upper_ball_joint, PointId::lower_ball_joint, ubj.y - lbj.y);
   return fault(GeometryFault::none, PointId::upper_front, PointId::upper_front,
                zero);
 }
@@ -113,36 +108,36 @@ constexpr GeometryCheck<T> check_wheel(const CornerGeometry<T>& g) {
   if (g.has_track && !(g.track > zero))
     return fault(GeometryFault::bad_track, wc, wc, g.track);
   const Vec3<T> cp =
-      contact_point(g.points.wheel_centre, g.spin_axis, g.wheel_radius);
+      contact_point(g.points.at(PointId::wheel_centre), g.spin_axis, g.wheel_radius);
   const T off = Math<T>::sqrt(norm2(cp));
   if (!(off <= Math<T>::from_int(kContactPointToleranceMm)))
     return fault(GeometryFault::contact_point_off_origin, wc, wc, off);
   return fault(GeometryFault::none, wc, wc, zero);
 }
 
-// The damper's arm point, in the basis of its wishbone.
+// The damper's arm point, in the basis of the wishbone that carries it.
 template <typename T>
 constexpr GeometryCheck<T> set_damper(const CornerGeometry<T>& g,
                                       BodyCoefficients<T>& out) {
   const T zero = Math<T>::from_int(0);
-  const Damper<T>& d = g.damper;
   const Hardpoints<T>& h = g.points;
-  const bool upper = d.arm == DamperArm::upper;
-  const Vec3<T>& front = upper ? h.upper_front : h.lower_front;
-  const Vec3<T>& rear = upper ? h.upper_rear : h.lower_rear;
-  const Vec3<T>& joint = upper ? h.upper_ball_joint : h.lower_ball_joint;
-  const T len = Math<T>::sqrt(norm2(d.arm_point - d.chassis));
+  const Arm& arm = arm_of(g.damper_carrier);
+  const Vec3<T>& front = h.at(arm.front);
+  const Vec3<T>& rear = h.at(arm.rear);
+  const Vec3<T>& joint = h.at(arm.joint);
+  const Vec3<T>& arm_point = h.at(PointId::damper_arm_point);
+  const T len = Math<T>::sqrt(norm2(arm_point - h.at(PointId::damper_chassis)));
   if (!(len >= Math<T>::min_separation()))
     return fault(GeometryFault::damper_degenerate, PointId::damper_chassis,
                  PointId::damper_arm_point, len);
   // On the pivot axis the arm point never moves: no motion ratio to speak of.
-  const T off_axis = distance_from_line(d.arm_point, front, rear);
+  const T off_axis = distance_from_line(arm_point, front, rear);
   if (!(off_axis >= Math<T>::min_separation()))
-    return fault(GeometryFault::damper_degenerate, PointId::damper_arm_point,
-                 upper ? PointId::upper_front : PointId::lower_front, off_axis);
+    return fault(GeometryFault::damper_degenerate, PointId::damper_arm_point, arm.front,
+                 off_axis);
   // Any point of the arm body is expressible; the basis only needs the arm
   // itself to be non-degenerate, which check_points() already proved.
-  body_coefficients(rear - front, joint - front, d.arm_point - front, zero, out,
+  body_coefficients(rear - front, joint - front, arm_point - front, zero, out,
                     BodyScale::length);
   return fault(GeometryFault::none, PointId::damper_arm_point,
                PointId::damper_arm_point, zero);
@@ -172,10 +167,9 @@ constexpr GeometryCheck<T> make_linkage(const CornerGeometry<T>& g,
     out.length_sq[i] = out.length[i] * out.length[i];
     out.inv_length[i] = one / out.length[i];
   }
-  const Hardpoints<T>& h = g.points;
-  const Vec3<T> u = h.upper_ball_joint - h.lower_ball_joint;
-  const Vec3<T> v = h.tie_rod_outer - h.lower_ball_joint;
-  body_coefficients(u, v, h.wheel_centre - h.lower_ball_joint, zero,
+  const Vec3<T> u = design.ubj - design.lbj;
+  const Vec3<T> v = design.tro - design.lbj;
+  body_coefficients(u, v, g.points.at(kHeight.point) - design.lbj, zero,
                     out.wheel_centre, BodyScale::length);
   body_coefficients(u, v, g.spin_axis, zero, out.spin_axis);
   out.damper_arm = {zero, zero, zero, zero, zero, zero};

@@ -35,14 +35,6 @@ constexpr double kMaxTableSpanMm = 10000.0;
 // Integers beyond 2^53 are not all doubles: such a one is refused, not rounded.
 constexpr int64_t kMaxExactInteger = int64_t{1} << 53;
 
-const char* const kPointKeys[] = {
-    "hardpoints.upper_front",      "hardpoints.upper_rear",
-    "hardpoints.upper_ball_joint", "hardpoints.lower_front",
-    "hardpoints.lower_rear",       "hardpoints.lower_ball_joint",
-    "hardpoints.tie_rod_inner",    "hardpoints.tie_rod_outer",
-    "hardpoints.wheel_centre",     "damper.chassis",
-    "damper.arm_point"};
-
 std::string format_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
@@ -194,16 +186,10 @@ void read_hardpoints(const Reader& r, const toml::table& t, GeometryFile& g) {
               {"upper_front", "upper_rear", "upper_ball_joint", "lower_front",
                "lower_rear", "lower_ball_joint", "tie_rod_inner",
                "tie_rod_outer", "wheel_centre"});
-  Vec3<double>* const dest[kHardpointCount] = {
-      &g.corner.points.upper_front,      &g.corner.points.upper_rear,
-      &g.corner.points.upper_ball_joint, &g.corner.points.lower_front,
-      &g.corner.points.lower_rear,       &g.corner.points.lower_ball_joint,
-      &g.corner.points.tie_rod_inner,    &g.corner.points.tie_rod_outer,
-      &g.corner.points.wheel_centre};
   for (int i = 0; i < kHardpointCount; ++i) {
-    const std::string key = kPointKeys[i];
-    const toml::node* n = r.find(t, "hardpoints", key.c_str() + 11, true);
-    *dest[i] = r.point(*n, key);
+    const PointInfo& p = kPoints[i];
+    const toml::node* n = r.find(t, "hardpoints", p.name, true);
+    g.corner.points.at(p.id) = r.point(*n, std::string(p.table) + "." + p.name);
     g.point_line[i] = Reader::line_of(*n);
   }
 }
@@ -221,7 +207,7 @@ void read_wheel(const Reader& r, const toml::table& t, GeometryFile& g) {
   const double c = camber * kRadPerDeg;
   const double a = toe * kRadPerDeg;
   g.corner.spin_axis = {std::cos(c) * std::cos(a), -std::sin(c), std::cos(c) * std::sin(a)};
-  const Vec3<double>& wc = g.corner.points.wheel_centre;
+  const Vec3<double>& wc = g.corner.points.at(PointId::wheel_centre);
   if (const toml::node* n = t.get("radius")) {
     g.corner.wheel_radius = r.number(*n, "wheel.radius");
     g.radius_line = Reader::line_of(*n);
@@ -232,7 +218,7 @@ void read_wheel(const Reader& r, const toml::table& t, GeometryFile& g) {
   } else {
     g.corner.wheel_radius = wc.y / std::cos(c);
     if (!length_in_range(g.corner.wheel_radius))
-      r.fail(g.point_line[static_cast<int>(PointId::wheel_centre)], "hardpoints.wheel_centre",
+      r.fail(g.point_line[index_of(PointId::wheel_centre)], "hardpoints.wheel_centre",
              "must lie 10..100000 mm above the ground (the default radius is its height / "
              "cos(static_camber))");
   }
@@ -274,14 +260,14 @@ void read_optional(const Reader& r, const toml::table& root, GeometryFile& g) {
     const toml::node* chassis = r.find(*t, "damper", "chassis", true);
     const toml::node* arm_point = r.find(*t, "damper", "arm_point", true);
     const toml::node* arm = r.find(*t, "damper", "arm", true);
-    g.corner.damper.chassis = r.point(*chassis, "damper.chassis");
-    g.corner.damper.arm_point = r.point(*arm_point, "damper.arm_point");
-    g.point_line[static_cast<int>(PointId::damper_chassis)] = Reader::line_of(*chassis);
-    g.point_line[static_cast<int>(PointId::damper_arm_point)] = Reader::line_of(*arm_point);
+    g.corner.points.at(PointId::damper_chassis) = r.point(*chassis, "damper.chassis");
+    g.corner.points.at(PointId::damper_arm_point) = r.point(*arm_point, "damper.arm_point");
+    g.point_line[index_of(PointId::damper_chassis)] = Reader::line_of(*chassis);
+    g.point_line[index_of(PointId::damper_arm_point)] = Reader::line_of(*arm_point);
     const std::string which = arm->value<std::string>().value_or("");
     if (which != "lower" && which != "upper")
       r.fail(Reader::line_of(*arm), "damper.arm", "expected \"lower\" or \"upper\"");
-    g.corner.damper.arm = which == "upper" ? DamperArm::upper : DamperArm::lower;
+    g.corner.damper_carrier = which == "upper" ? Body::upper_arm : Body::lower_arm;
   }
   if (const toml::table* t = r.table(root, "tables", false)) {
     r.only_keys(*t, "tables", {"travel", "rack"});
@@ -428,22 +414,16 @@ namespace {
 // vehicle file "front.right.hardpoints.lower_rear".
 std::string point_key(const GeometryFile& g, int point) {
   const bool damper = point >= static_cast<int>(PointId::damper_chassis);
-  return (damper ? g.damper_prefix : g.hardpoints_prefix) + kPointKeys[point];
+  return (damper ? g.damper_prefix : g.hardpoints_prefix) + kPoints[point].table + "." +
+         kPoints[point].name;
 }
 
 // The largest coordinate of the file's points, for a check that overflowed.
 std::string overflowed(const GeometryFile& g, int& line, std::string& key) {
-  const Vec3<double>* const points[] = {
-      &g.corner.points.upper_front,      &g.corner.points.upper_rear,
-      &g.corner.points.upper_ball_joint, &g.corner.points.lower_front,
-      &g.corner.points.lower_rear,       &g.corner.points.lower_ball_joint,
-      &g.corner.points.tie_rod_inner,    &g.corner.points.tie_rod_outer,
-      &g.corner.points.wheel_centre,     &g.corner.damper.chassis,
-      &g.corner.damper.arm_point};
   double largest = -1.0;
-  for (int i = 0; i < 11; ++i) {
-    if (i >= kHardpointCount && !g.corner.has_damper) break;
-    const Vec3<double>& p = *points[i];
+  const int count = g.corner.has_damper ? kPointCount : kHardpointCount;
+  for (int i = 0; i < count; ++i) {
+    const Vec3<double>& p = g.corner.points.at(kPoints[i].id);
     const double m = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
     if (m > largest) {
       largest = m;

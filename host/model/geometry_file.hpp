@@ -39,7 +39,7 @@ struct PointMap {
 struct GeometryFile {
   std::string path;
   // All zero but the rack axis, +X until a [rack] table says otherwise.
-  CornerGeometry<double> corner{{}, {}, 0.0, 0.0, {1.0, 0.0, 0.0}, false, 0.0, false, {}};
+  CornerGeometry<double> corner{{}, {}, 0.0, 0.0, {1.0, 0.0, 0.0}, false, 0.0, false, Body::lower_arm};
   double static_camber_deg = 0.0;
   bool has_rack_table = false;  // [rack] given: a steered corner
   Vec3<double> rack_axis_given = {1.0, 0.0, 0.0};  // rack.axis as given (re-framed), before normalising
@@ -49,7 +49,7 @@ struct GeometryFile {
   tables::TravelInput sensor = tables::TravelInput::wheel_travel;
   int sensor_line = 0;
   // Source line of each point's key, by PointId, for geometric error reports.
-  int point_line[11] = {};
+  int point_line[kPointCount] = {};
   int radius_line = 0;
   int rack_axis_line = 0;
   // Where the keys of the points, the damper, the wheel and the sensor

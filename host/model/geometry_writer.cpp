@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <sstream>
+#include <string>
 
 namespace kingpin::host {
 namespace {
@@ -26,17 +27,13 @@ void write_geometry(std::ostream& out, const GeometryFile& g, const std::string&
   for (std::string line; std::getline(lines, line);) out << (line.empty() ? "#" : "# " + line) << '\n';
   const CornerGeometry<double>& c = g.corner;
   const Hardpoints<double>& h = c.points;
-  out << "\n[hardpoints]\n"
-      << "upper_front      = " << point(h.upper_front) << '\n'
-      << "upper_rear       = " << point(h.upper_rear) << '\n'
-      << "upper_ball_joint = " << point(h.upper_ball_joint) << '\n'
-      << "lower_front      = " << point(h.lower_front) << '\n'
-      << "lower_rear       = " << point(h.lower_rear) << '\n'
-      << "lower_ball_joint = " << point(h.lower_ball_joint) << '\n'
-      << "tie_rod_inner    = " << point(h.tie_rod_inner) << '\n'
-      << "tie_rod_outer    = " << point(h.tie_rod_outer) << '\n'
-      << "wheel_centre     = " << point(h.wheel_centre) << '\n'
-      << "\n[wheel]\n"
+  out << "\n[hardpoints]\n";
+  for (int i = 0; i < kHardpointCount; ++i) {
+    std::string name = kPoints[i].name;
+    name.resize(16, ' ');  // the longest, upper_ball_joint
+    out << name << " = " << point(h.at(kPoints[i].id)) << '\n';
+  }
+  out << "\n[wheel]\n"
       << "static_camber = " << shortest_decimal(g.static_camber_deg) << '\n'
       << "static_toe    = " << shortest_decimal(c.static_toe_deg) << '\n'
       << "radius        = " << shortest_decimal(c.wheel_radius) << '\n';
@@ -44,9 +41,9 @@ void write_geometry(std::ostream& out, const GeometryFile& g, const std::string&
   if (c.has_track) out << "\n[vehicle]\ntrack = " << shortest_decimal(c.track) << '\n';
   if (c.has_damper)
     out << "\n[damper]\n"
-        << "chassis   = " << point(c.damper.chassis) << '\n'
-        << "arm       = \"" << (c.damper.arm == DamperArm::upper ? "upper" : "lower") << "\"\n"
-        << "arm_point = " << point(c.damper.arm_point) << '\n';
+        << "chassis   = " << point(c.points.at(PointId::damper_chassis)) << '\n'
+        << "arm       = \"" << (c.damper_carrier == Body::upper_arm ? "upper" : "lower") << "\"\n"
+        << "arm_point = " << point(c.points.at(PointId::damper_arm_point)) << '\n';
   if (g.table_travel.present || g.table_rack.present) {
     out << "\n[tables]\n";
     if (g.table_travel.present)

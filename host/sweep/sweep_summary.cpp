@@ -46,8 +46,8 @@ int front_view_turn(const Hardpoints<double>& h, const SweepRecord& r) {
   static const size_t ubj = sweep_column("ubj_x"), lbj = sweep_column("lbj_x");
   if (!r[ubj] || !r[lbj]) return 0;
   using detail::Cut;
-  const auto upper = detail::plane_cut(h.upper_front, h.upper_rear, point(r, ubj), Cut::z, 0.0);
-  const auto lower = detail::plane_cut(h.lower_front, h.lower_rear, point(r, lbj), Cut::z, 0.0);
+  const auto upper = detail::plane_cut(h.at(PointId::upper_front), h.at(PointId::upper_rear), point(r, ubj), Cut::z, 0.0);
+  const auto lower = detail::plane_cut(h.at(PointId::lower_front), h.at(PointId::lower_rear), point(r, lbj), Cut::z, 0.0);
   const double det = upper.na * lower.nb - lower.na * upper.nb;
   return det > 0 ? 1 : det < 0 ? -1 : 0;
 }

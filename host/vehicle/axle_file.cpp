@@ -21,11 +21,6 @@ constexpr double kOriginQuantumMm = 0.001;
 
 double round_to_quantum(double v) { return std::round(v / kOriginQuantumMm) * kOriginQuantumMm; }
 
-// [hardpoints] keys in PointId order.
-const char* const kHardpointNames[kHardpointCount] = {
-    "upper_front", "upper_rear",    "upper_ball_joint", "lower_front", "lower_rear",
-    "lower_ball_joint", "tie_rod_inner", "tie_rod_outer", "wheel_centre"};
-
 struct AxleTables {
   const char* name;            // "front"
   const toml::table* left;     // [front]
@@ -91,7 +86,7 @@ bool right_sides(const std::string& prefix) {  // "front.right."
 HeightKey height_key(const GeometryFile& g) {
   if (!right_sides(g.hardpoints_prefix) && right_sides(g.wheel_prefix) && g.radius_line > 0)
     return {g.radius_line, g.wheel_prefix + "wheel.radius"};
-  return {g.point_line[static_cast<int>(PointId::wheel_centre)], g.hardpoints_prefix + "hardpoints.wheel_centre"};
+  return {g.point_line[index_of(PointId::wheel_centre)], g.hardpoints_prefix + "hardpoints.wheel_centre"};
 }
 
 [[noreturn]] void fail_at(const GeometryFile& g, const HeightKey& k, const std::string& problem) {
@@ -104,7 +99,7 @@ CornerModel place(GeometryFile g, CornerId id) {
   CornerModel m;
   m.side = id == CornerId::fl || id == CornerId::rl ? 1.0 : -1.0;
   CornerGeometry<double>& c = g.corner;
-  const Vec3<double> cp = contact_point(c.points.wheel_centre, c.spin_axis, c.wheel_radius);
+  const Vec3<double> cp = contact_point(c.points.at(PointId::wheel_centre), c.spin_axis, c.wheel_radius);
   const HeightKey key = height_key(g);
   const auto fail = [&](const std::string& problem) { fail_at(g, key, problem); };
   if (!(std::fabs(cp.y) <= kGroundToleranceMm))
@@ -122,12 +117,12 @@ CornerModel place(GeometryFile g, CornerId id) {
   // cross, all its points shifted across, once gave a 16 mm track and
   // numbers for it).
   for (int i = 0; i < kHardpointCount; ++i) {
-    const double outboard = c.points[i].x;  // from the centre plane: the corner's X before the shift
+    const double outboard = c.points.at(kPoints[i].id).x;  // from the centre plane: the corner's X before the shift
     if (outboard > 0.0) continue;
     const char* own = m.side > 0 ? "left" : "right";
     const char* other = m.side > 0 ? "right" : "left";
     throw InputError(g.path + ":" + std::to_string(g.point_line[i]) + ": " + g.hardpoints_prefix +
-                     "hardpoints." + kHardpointNames[i] + ": " +
+                     kPoints[i].table + "." + kPoints[i].name + ": " +
                      (outboard == 0.0 ? std::string("lies on the car's centre plane")
                                       : "lies " + format_fixed(-outboard, 3) + " mm " + other +
                                             " of the car's centre plane") +
@@ -144,12 +139,7 @@ CornerModel place(GeometryFile g, CornerId id) {
   m.forward = round_to_quantum(cp.z);
   m.ground_offset = cp.y;
   const Vec3<double> origin = {m.lateral, 0.0, m.forward};
-  Vec3<double>* const points[] = {
-      &c.points.upper_front,      &c.points.upper_rear,    &c.points.upper_ball_joint,
-      &c.points.lower_front,      &c.points.lower_rear,    &c.points.lower_ball_joint,
-      &c.points.tie_rod_inner,    &c.points.tie_rod_outer, &c.points.wheel_centre,
-      &c.damper.chassis,          &c.damper.arm_point};
-  for (Vec3<double>* p : points) *p = *p - origin;
+  for (Vec3<double>& p : c.points.point) p = p - origin;
   g.fault_note = std::string(" (the ") + corner_name(id) + " wheel" +
                  (id == CornerId::fr || id == CornerId::rr ? ", in the right side's mirrored frame" : "") +
                  ")";
@@ -187,8 +177,8 @@ AxleModel read_axle(const std::string& path, const VehicleFrame& frame, const to
   // Contact patch to contact patch, as the hard points put them.
   const CornerGeometry<double>& lg = l.file.corner;
   const CornerGeometry<double>& rg = r.file.corner;
-  const Vec3<double> lcp = l.to_body(contact_point(lg.points.wheel_centre, lg.spin_axis, lg.wheel_radius));
-  const Vec3<double> rcp = r.to_body(contact_point(rg.points.wheel_centre, rg.spin_axis, rg.wheel_radius));
+  const Vec3<double> lcp = l.to_body(contact_point(lg.points.at(PointId::wheel_centre), lg.spin_axis, lg.wheel_radius));
+  const Vec3<double> rcp = r.to_body(contact_point(rg.points.at(PointId::wheel_centre), rg.spin_axis, rg.wheel_radius));
   a.track = lcp.y - rcp.y;
   if (!(std::fabs(l.ground_offset - r.ground_offset) <= kGroundToleranceMm))
     fail_at(r.file, height_key(r.file),
@@ -200,7 +190,7 @@ AxleModel read_axle(const std::string& path, const VehicleFrame& frame, const to
     m->file.corner.track = a.track;
     m->linkage = build_linkage(m->file);
   }
-  a.x = 0.5 * (l.to_body(lg.points.wheel_centre).x + r.to_body(rg.points.wheel_centre).x);
+  a.x = 0.5 * (l.to_body(lg.points.at(PointId::wheel_centre)).x + r.to_body(rg.points.at(PointId::wheel_centre)).x);
   return a;
 }
 

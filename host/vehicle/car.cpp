@@ -29,7 +29,7 @@ Vec3<double> CornerModel::to_corner_direction(const Vec3<double>& b) const {
 Vec3<double> Car::contact_patch(CornerId c) const {
   const CornerModel& m = corner(c);
   const CornerGeometry<double>& g = m.file.corner;
-  const Vec3<double> cp = contact_point(g.points.wheel_centre, g.spin_axis, g.wheel_radius);
+  const Vec3<double> cp = contact_point(g.points.at(PointId::wheel_centre), g.spin_axis, g.wheel_radius);
   const Vec3<double> b = m.to_body(cp);
   return {b.x, b.y, 0.0};
 }

@@ -60,7 +60,7 @@ VehicleData read_vehicle_data(const TomlFields& f, const toml::table& root, cons
   // place.
   if (rear && !length_in_range(from_centres)) {
     const GeometryFile& rl = car.corner(CornerId::rl).file;
-    f.fail(rl.point_line[static_cast<int>(PointId::wheel_centre)],
+    f.fail(rl.point_line[index_of(PointId::wheel_centre)],
            rl.hardpoints_prefix + "hardpoints.wheel_centre",
            "the wheel centres put the axles " + format_fixed(from_centres, 3) +
                " mm apart (front.hardpoints.wheel_centre to this): the wheelbase must lie within "

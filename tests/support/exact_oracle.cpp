@@ -119,31 +119,31 @@ V from_frame(const Frame& f, const double (&c)[3]) {
 }
 
 V rack_inner(const kingpin::CornerGeometry<double>& g, double rack) {
-  return add(of(g.points.tie_rod_inner), scale(rack, of(g.rack_axis)));
+  return add(of(g.points.at(kingpin::PointId::tie_rod_inner)), scale(rack, of(g.rack_axis)));
 }
 
 }  // namespace
 
 ExactOracle::ExactOracle(const kingpin::CornerGeometry<double>& g) : g_(g) {
   const kingpin::Hardpoints<double>& h = g.points;
-  const V ubj = of(h.upper_ball_joint);
-  const V lbj = of(h.lower_ball_joint);
-  const V tro = of(h.tie_rod_outer);
-  const V tri = of(h.tie_rod_inner);
+  const V ubj = of(h.at(kingpin::PointId::upper_ball_joint));
+  const V lbj = of(h.at(kingpin::PointId::lower_ball_joint));
+  const V tro = of(h.at(kingpin::PointId::tie_rod_outer));
+  const V tri = of(h.at(kingpin::PointId::tie_rod_inner));
   upright_len_ = dist(ubj, lbj);
   tro_to_ubj_ = dist(tro, ubj);
   tro_to_lbj_ = dist(tro, lbj);
   tie_rod_len_ = dist(tro, tri);
   // The UBJ root that is the design (phi = 0) at theta = 0.
   ubj_branch_ = 1.0;
-  const Circle upper = circle_of(of(h.upper_front), of(h.upper_rear), ubj);
+  const Circle upper = circle_of(of(h.at(kingpin::PointId::upper_front)), of(h.at(kingpin::PointId::upper_rear)), ubj);
   double phi[2] = {0.0, 0.0};
   if (circle_roots(upper, lbj, upright_len_, phi))
     ubj_branch_ = std::fabs(wrap(phi[0])) <= std::fabs(wrap(phi[1])) ? 1.0 : -1.0;
   const double triple = dotp(sub(tro, ubj), crossp(sub(lbj, ubj), sub(tri, ubj)));
   tro_side_ = triple >= 0.0 ? 1.0 : -1.0;
   const Frame f = frame_of(ubj, lbj, tro);
-  const V wc = sub(of(h.wheel_centre), lbj);
+  const V wc = sub(of(h.at(kingpin::PointId::wheel_centre)), lbj);
   const V s = of(g.spin_axis);
   for (int i = 0; i < 3; ++i) {
     wc_in_frame_[i] = dotp(wc, f.e[i]);
@@ -153,11 +153,11 @@ ExactOracle::ExactOracle(const kingpin::CornerGeometry<double>& g) : g_(g) {
 
 bool ExactOracle::pose_at_angle(double theta_rad, double rack, Pose& out) const {
   const kingpin::Hardpoints<double>& h = g_.points;
-  const Circle lower = circle_of(of(h.lower_front), of(h.lower_rear),
-                                 of(h.lower_ball_joint));
+  const Circle lower = circle_of(of(h.at(kingpin::PointId::lower_front)), of(h.at(kingpin::PointId::lower_rear)),
+                                 of(h.at(kingpin::PointId::lower_ball_joint)));
   const V lbj = on_circle(lower, theta_rad);
-  const Circle upper = circle_of(of(h.upper_front), of(h.upper_rear),
-                                 of(h.upper_ball_joint));
+  const Circle upper = circle_of(of(h.at(kingpin::PointId::upper_front)), of(h.at(kingpin::PointId::upper_rear)),
+                                 of(h.at(kingpin::PointId::upper_ball_joint)));
   double phi[2] = {0.0, 0.0};
   if (!circle_roots(upper, lbj, upright_len_, phi)) return false;
   const double phi_rad = wrap(ubj_branch_ > 0.0 ? phi[0] : phi[1]);
@@ -204,14 +204,14 @@ Angles ExactOracle::angles_of(const Pose& p) const {
 }
 
 Point ExactOracle::on_lower_arm(const Point& design_point, const Pose& p) const {
-  const V front = of(g_.points.lower_front);
-  const V e = unit(sub(of(g_.points.lower_rear), front));
+  const V front = of(g_.points.at(kingpin::PointId::lower_front));
+  const V e = unit(sub(of(g_.points.at(kingpin::PointId::lower_rear)), front));
   return to_point(rotate(of(design_point), front, e, p.theta_rad));
 }
 
 Point ExactOracle::on_upper_arm(const Point& design_point, const Pose& p) const {
-  const V front = of(g_.points.upper_front);
-  const V e = unit(sub(of(g_.points.upper_rear), front));
+  const V front = of(g_.points.at(kingpin::PointId::upper_front));
+  const V e = unit(sub(of(g_.points.at(kingpin::PointId::upper_rear)), front));
   return to_point(rotate(of(design_point), front, e, p.phi_rad));
 }
 
@@ -227,7 +227,7 @@ struct Sample {
 }  // namespace
 
 Solution ExactOracle::solve(double travel, double rack) const {
-  const double target = g_.points.wheel_centre.y + travel;
+  const double target = g_.points.at(kingpin::PointId::wheel_centre).y + travel;
   Solution sol{};
   sol.solved = false;
   auto sample = [&](double theta) {

@@ -34,21 +34,21 @@ void write_side(std::string& out, const std::string& table, const Axle& a, doubl
   const kingpin::Hardpoints<double>& h = g.points;
   auto p = [&](const kingpin::Vec3<double>& c) { return point(in_frame(body_of(c, a, side), f)); };
   out += "[" + table + ".hardpoints]\n";
-  out += "upper_front = " + p(h.upper_front) + "\n";
-  out += "upper_rear = " + p(h.upper_rear) + "\n";
-  out += "upper_ball_joint = " + p(h.upper_ball_joint) + "\n";
-  out += "lower_front = " + p(h.lower_front) + "\n";
-  out += "lower_rear = " + p(h.lower_rear) + "\n";
-  out += "lower_ball_joint = " + p(h.lower_ball_joint) + "\n";
-  out += "tie_rod_inner = " + p(h.tie_rod_inner) + "\n";
-  out += "tie_rod_outer = " + p(h.tie_rod_outer) + "\n";
-  out += "wheel_centre = " + p(h.wheel_centre) + "\n";
+  out += "upper_front = " + p(h.at(kingpin::PointId::upper_front)) + "\n";
+  out += "upper_rear = " + p(h.at(kingpin::PointId::upper_rear)) + "\n";
+  out += "upper_ball_joint = " + p(h.at(kingpin::PointId::upper_ball_joint)) + "\n";
+  out += "lower_front = " + p(h.at(kingpin::PointId::lower_front)) + "\n";
+  out += "lower_rear = " + p(h.at(kingpin::PointId::lower_rear)) + "\n";
+  out += "lower_ball_joint = " + p(h.at(kingpin::PointId::lower_ball_joint)) + "\n";
+  out += "tie_rod_inner = " + p(h.at(kingpin::PointId::tie_rod_inner)) + "\n";
+  out += "tie_rod_outer = " + p(h.at(kingpin::PointId::tie_rod_outer)) + "\n";
+  out += "wheel_centre = " + p(h.at(kingpin::PointId::wheel_centre)) + "\n";
   out += "[" + table + ".wheel]\nstatic_camber = " + number(a.camber_deg) + "\nstatic_toe = " +
          number(a.toe_deg) + "\nradius = " + number(g.wheel_radius) + "\n";
   if (g.has_damper) {
-    out += "[" + table + ".damper]\nchassis = " + p(g.damper.chassis) + "\narm = \"" +
-           (g.damper.arm == kingpin::DamperArm::upper ? "upper" : "lower") + "\"\narm_point = " +
-           p(g.damper.arm_point) + "\n";
+    out += "[" + table + ".damper]\nchassis = " + p(g.points.at(kingpin::PointId::damper_chassis)) + "\narm = \"" +
+           (g.damper_carrier == kingpin::Body::upper_arm ? "upper" : "lower") + "\"\narm_point = " +
+           p(g.points.at(kingpin::PointId::damper_arm_point)) + "\n";
   }
 }
 

@@ -33,26 +33,11 @@ using kingpin::host::to_fixed;
 
 namespace {
 
-constexpr int kPoints = kingpin::kHardpointCount + 2;  // and the damper's two
-
-// Every point of g, in PointId order.
-void all_points(CornerGeometry<double>& g, Vec3<double>* (&out)[kPoints]) {
-  Vec3<double>* const p[kPoints] = {&g.points.upper_front,      &g.points.upper_rear,
-                                    &g.points.upper_ball_joint, &g.points.lower_front,
-                                    &g.points.lower_rear,       &g.points.lower_ball_joint,
-                                    &g.points.tie_rod_inner,    &g.points.tie_rod_outer,
-                                    &g.points.wheel_centre,     &g.damper.chassis,
-                                    &g.damper.arm_point};
-  for (int i = 0; i < kPoints; ++i) out[i] = p[i];
-}
-
 // Every point and length of the FS front corner times k (the angles, and
 // the contact point at the origin, are unchanged by scaling).
 CornerGeometry<double> scaled(double k) {
   CornerGeometry<double> g = geometries::fs_front();
-  Vec3<double>* points[kPoints];
-  all_points(g, points);
-  for (Vec3<double>* p : points) *p = k * *p;
+  for (Vec3<double>& p : g.points.point) p = k * p;
   g.wheel_radius *= k;
   g.track *= k;
   return g;
@@ -95,13 +80,11 @@ TEST(CoordinateRange, ScaledFrontCornersOutsideTheRangeAreRefused) {
 // range fault (other checks may still object to the moved point).
 TEST(CoordinateRange, EveryCoordinateOfEveryPointIsChecked) {
   const double limit = kingpin::kMaxCoordinateMm;
-  for (int i = 0; i < kPoints; ++i)
+  for (int i = 0; i < kingpin::kPointCount; ++i)
     for (int axis = 0; axis < 3; ++axis)
       for (double sign : {-1.0, 1.0}) {
         CornerGeometry<double> g = geometries::fs_front();
-        Vec3<double>* points[kPoints];
-        all_points(g, points);
-        Vec3<double>& p = *points[i];
+        Vec3<double>& p = g.points.point[i];
         double& c = axis == 0 ? p.x : (axis == 1 ? p.y : p.z);
         c = sign * (limit + 0.001);
         const kingpin::GeometryCheck<double> d = check_double(g);
@@ -117,7 +100,7 @@ TEST(CoordinateRange, EveryCoordinateOfEveryPointIsChecked) {
   // Without a damper its points are not looked at.
   CornerGeometry<double> g = geometries::fs_front();
   g.has_damper = false;
-  g.damper.chassis = {1e6, 0, 0};
+  g.points.at(kingpin::PointId::damper_chassis) = {1e6, 0, 0};
   LONGS_EQUAL(0, static_cast<int>(check_double(g).fault));
 }
 
@@ -176,8 +159,8 @@ TEST(CoordinateRange, RunawayIterateIsReportedAsOverflow) {
   LONGS_EQUAL(static_cast<int>(kingpin::SolveStatus::overflow), static_cast<int>(rd.status));
   LONGS_EQUAL(static_cast<int>(kingpin::SolveStatus::overflow), static_cast<int>(rf.status));
   LONGS_EQUAL(1, rf.substeps);  // the first sub-step already ran away
-  CHECK(to_double(pf.ubj.y) == g.points.upper_ball_joint.y ||
-        fabs(to_double(pf.ubj.y) - g.points.upper_ball_joint.y) < 1e-6);
+  CHECK(to_double(pf.ubj.y) == g.points.at(kingpin::PointId::upper_ball_joint).y ||
+        fabs(to_double(pf.ubj.y) - g.points.at(kingpin::PointId::upper_ball_joint).y) < 1e-6);
   // Newton's method alone, from design straight to the far target.
   kingpin::SolveStatus status = kingpin::SolveStatus::ok;
   kingpin::Pose<Fixed> p = kingpin::design_pose(kf);

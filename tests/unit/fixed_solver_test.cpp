@@ -130,24 +130,24 @@ double closure_error(const Corner& c, const kingpin::Pose<double>& p, double tra
                      double rack) {
   using geometries::distance;
   const kingpin::Hardpoints<double>& h = c.g.points;
-  const Vec3<double> tri = {h.tie_rod_inner.x + rack * c.g.rack_axis.x,
-                            h.tie_rod_inner.y + rack * c.g.rack_axis.y,
-                            h.tie_rod_inner.z + rack * c.g.rack_axis.z};
+  const Vec3<double> tri = {h.at(kingpin::PointId::tie_rod_inner).x + rack * c.g.rack_axis.x,
+                            h.at(kingpin::PointId::tie_rod_inner).y + rack * c.g.rack_axis.y,
+                            h.at(kingpin::PointId::tie_rod_inner).z + rack * c.g.rack_axis.z};
   const double pairs[8][2] = {
-      {distance(p.ubj, h.upper_front), distance(h.upper_ball_joint, h.upper_front)},
-      {distance(p.ubj, h.upper_rear), distance(h.upper_ball_joint, h.upper_rear)},
-      {distance(p.lbj, h.lower_front), distance(h.lower_ball_joint, h.lower_front)},
-      {distance(p.lbj, h.lower_rear), distance(h.lower_ball_joint, h.lower_rear)},
-      {distance(p.ubj, p.lbj), distance(h.upper_ball_joint, h.lower_ball_joint)},
-      {distance(p.tro, p.ubj), distance(h.tie_rod_outer, h.upper_ball_joint)},
-      {distance(p.tro, p.lbj), distance(h.tie_rod_outer, h.lower_ball_joint)},
-      {distance(p.tro, tri), distance(h.tie_rod_outer, h.tie_rod_inner)}};
+      {distance(p.ubj, h.at(kingpin::PointId::upper_front)), distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_front))},
+      {distance(p.ubj, h.at(kingpin::PointId::upper_rear)), distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_rear))},
+      {distance(p.lbj, h.at(kingpin::PointId::lower_front)), distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_front))},
+      {distance(p.lbj, h.at(kingpin::PointId::lower_rear)), distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_rear))},
+      {distance(p.ubj, p.lbj), distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::lower_ball_joint))},
+      {distance(p.tro, p.ubj), distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::upper_ball_joint))},
+      {distance(p.tro, p.lbj), distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::lower_ball_joint))},
+      {distance(p.tro, tri), distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::tie_rod_inner))}};
   double worst = 0.0;
   for (const auto& pair : pairs) worst = fmax(worst, fabs(pair[0] - pair[1]));
   // The wheel centre of the fixed pose, carried by the double engine's body
   // frame: its height must be the target's.
   const double wc_y = kingpin::wheel_centre_of(c.kd, p).y;
-  return fmax(worst, fabs(wc_y - (h.wheel_centre.y + travel)));
+  return fmax(worst, fabs(wc_y - (h.at(kingpin::PointId::wheel_centre).y + travel)));
 }
 
 struct GridResult {

@@ -24,17 +24,15 @@ void check_same(const kingpin::Vec3<kingpin::fixed::Fixed>& a,
 // Every field of a corner the target programs build in, bit for bit.
 template <typename Corner>
 void check_same_corner(const Corner& file, const Corner& built_in) {
-  for (int i = 0; i < kingpin::kHardpointCount; ++i) check_same(file.points[i], built_in.points[i]);
+  for (const kingpin::PointInfo& p : kingpin::kPoints) check_same(file.points.at(p.id), built_in.points.at(p.id));
   check_same(file.spin_axis, built_in.spin_axis);
   check_same(file.rack_axis, built_in.rack_axis);
-  check_same(file.damper.chassis, built_in.damper.chassis);
-  check_same(file.damper.arm_point, built_in.damper.arm_point);
   LONGLONGS_EQUAL(file.wheel_radius.raw(), built_in.wheel_radius.raw());
   LONGLONGS_EQUAL(file.static_toe_deg.raw(), built_in.static_toe_deg.raw());
   LONGLONGS_EQUAL(file.track.raw(), built_in.track.raw());
   CHECK(file.has_track == built_in.has_track);
   CHECK(file.has_damper == built_in.has_damper);
-  CHECK(file.damper.arm == built_in.damper.arm);
+  CHECK(file.damper_carrier == built_in.damper_carrier);
 }
 
 void check_same_domain(const kingpin::tables::Domain& file, const kingpin::tables::Domain& built_in) {

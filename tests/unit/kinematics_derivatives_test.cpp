@@ -28,9 +28,9 @@ double damper_length(const oracle::ExactOracle& o, const CornerGeometry<double>&
                      const oracle::Solution& s) {
   CHECK(s.solved);
   const kingpin::Vec3<double> arm =
-      g.damper.arm == kingpin::DamperArm::lower ? o.on_lower_arm(g.damper.arm_point, s.pose)
-                                                : o.on_upper_arm(g.damper.arm_point, s.pose);
-  return geometries::distance(arm, g.damper.chassis);
+      g.damper_carrier == kingpin::Body::lower_arm ? o.on_lower_arm(g.points.at(kingpin::PointId::damper_arm_point), s.pose)
+                                                : o.on_upper_arm(g.points.at(kingpin::PointId::damper_arm_point), s.pose);
+  return geometries::distance(arm, g.points.at(kingpin::PointId::damper_chassis));
 }
 
 void check_motion_ratio(const CornerGeometry<double>& g) {

@@ -86,10 +86,10 @@ TEST(KinematicsOracle, OracleReturnsTheDesignAtZero) {
   const CornerGeometry<double> g = geometries::rear_like();
   const oracle::Solution o = oracle::ExactOracle(g).solve(0.0, 0.0);
   CHECK(o.solved);
-  CHECK(distance(o.pose.ubj, g.points.upper_ball_joint) <= 1e-12);
-  CHECK(distance(o.pose.lbj, g.points.lower_ball_joint) <= 1e-12);
-  CHECK(distance(o.pose.tro, g.points.tie_rod_outer) <= 1e-12);
-  CHECK(distance(o.pose.wheel_centre, g.points.wheel_centre) <= 1e-12);
+  CHECK(distance(o.pose.ubj, g.points.at(kingpin::PointId::upper_ball_joint)) <= 1e-12);
+  CHECK(distance(o.pose.lbj, g.points.at(kingpin::PointId::lower_ball_joint)) <= 1e-12);
+  CHECK(distance(o.pose.tro, g.points.at(kingpin::PointId::tie_rod_outer)) <= 1e-12);
+  CHECK(distance(o.pose.wheel_centre, g.points.at(kingpin::PointId::wheel_centre)) <= 1e-12);
   CHECK(distance(o.pose.spin_axis, g.spin_axis) <= 1e-15);
   CHECK(distance(o.pose.contact_point, {0.0, 0.0, 0.0}) <= 1e-12);
   DOUBLES_EQUAL(0.3, o.angles.toe_deg, 1e-12);
@@ -103,20 +103,20 @@ TEST(KinematicsOracle, OraclePosesCloseTheLinks) {
   const oracle::Solution s = o.solve(45.0, -15.0);
   CHECK(s.solved);
   const oracle::Pose& p = s.pose;
-  const kingpin::Vec3<double> tri = {h.tie_rod_inner.x - 15.0 * g.rack_axis.x,
-                                     h.tie_rod_inner.y - 15.0 * g.rack_axis.y,
-                                     h.tie_rod_inner.z - 15.0 * g.rack_axis.z};
+  const kingpin::Vec3<double> tri = {h.at(kingpin::PointId::tie_rod_inner).x - 15.0 * g.rack_axis.x,
+                                     h.at(kingpin::PointId::tie_rod_inner).y - 15.0 * g.rack_axis.y,
+                                     h.at(kingpin::PointId::tie_rod_inner).z - 15.0 * g.rack_axis.z};
   const double tol = 1e-10;
-  DOUBLES_EQUAL(h.wheel_centre.y + 45.0, p.wheel_centre.y, tol);
-  DOUBLES_EQUAL(distance(h.upper_ball_joint, h.upper_front), distance(p.ubj, h.upper_front), tol);
-  DOUBLES_EQUAL(distance(h.upper_ball_joint, h.upper_rear), distance(p.ubj, h.upper_rear), tol);
-  DOUBLES_EQUAL(distance(h.lower_ball_joint, h.lower_front), distance(p.lbj, h.lower_front), tol);
-  DOUBLES_EQUAL(distance(h.lower_ball_joint, h.lower_rear), distance(p.lbj, h.lower_rear), tol);
-  DOUBLES_EQUAL(distance(h.upper_ball_joint, h.lower_ball_joint), distance(p.ubj, p.lbj), tol);
-  DOUBLES_EQUAL(distance(h.tie_rod_outer, h.upper_ball_joint), distance(p.tro, p.ubj), tol);
-  DOUBLES_EQUAL(distance(h.tie_rod_outer, h.lower_ball_joint), distance(p.tro, p.lbj), tol);
-  DOUBLES_EQUAL(distance(h.tie_rod_outer, h.tie_rod_inner), distance(p.tro, tri), tol);
-  DOUBLES_EQUAL(distance(h.wheel_centre, h.lower_ball_joint), distance(p.wheel_centre, p.lbj), tol);
+  DOUBLES_EQUAL(h.at(kingpin::PointId::wheel_centre).y + 45.0, p.wheel_centre.y, tol);
+  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_front)), distance(p.ubj, h.at(kingpin::PointId::upper_front)), tol);
+  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_rear)), distance(p.ubj, h.at(kingpin::PointId::upper_rear)), tol);
+  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_front)), distance(p.lbj, h.at(kingpin::PointId::lower_front)), tol);
+  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_rear)), distance(p.lbj, h.at(kingpin::PointId::lower_rear)), tol);
+  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::lower_ball_joint)), distance(p.ubj, p.lbj), tol);
+  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::upper_ball_joint)), distance(p.tro, p.ubj), tol);
+  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::lower_ball_joint)), distance(p.tro, p.lbj), tol);
+  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::tie_rod_inner)), distance(p.tro, tri), tol);
+  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::wheel_centre), h.at(kingpin::PointId::lower_ball_joint)), distance(p.wheel_centre, p.lbj), tol);
 }
 
 TEST(KinematicsOracle, OracleFindsNoSolutionBeyondReach) {

@@ -79,10 +79,10 @@ TEST(KinematicsParallelogram, UprightOnlyTranslates) {
     const Vec3<double> shift = {std::sqrt(280.0 * 280.0 - travel * travel) - 280.0,
                                 travel, 0.0};
     const geometries::Solved s = geometries::solve_from_design(k, travel, 0.0);
-    const Vec3<double> moved[4] = {minus(s.c.ubj, h.upper_ball_joint),
-                                   minus(s.c.lbj, h.lower_ball_joint),
-                                   minus(s.c.tro, h.tie_rod_outer),
-                                   minus(s.c.wheel_centre, h.wheel_centre)};
+    const Vec3<double> moved[4] = {minus(s.c.ubj, h.at(kingpin::PointId::upper_ball_joint)),
+                                   minus(s.c.lbj, h.at(kingpin::PointId::lower_ball_joint)),
+                                   minus(s.c.tro, h.at(kingpin::PointId::tie_rod_outer)),
+                                   minus(s.c.wheel_centre, h.at(kingpin::PointId::wheel_centre))};
     for (const Vec3<double>& m : moved) CHECK(geometries::distance(m, shift) <= 1e-9);
     const Vec3<double> spin = kingpin::spin_axis_of(k, s.pose);
     CHECK(geometries::distance(spin, g.spin_axis) <= 1e-12);

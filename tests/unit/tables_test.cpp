@@ -530,7 +530,7 @@ TEST(Tables, DomainBeyondTheQ16RangeIsBadDomain) {
 // design, and the build must say so and name a node where it happens.
 TEST(Tables, ValueBeyondTheQ16RangeIsOutOfRange) {
   CornerGeometry<double> g = geometries::fs_front();
-  g.points.upper_ball_joint = {-35, 115.05, -10};
+  g.points.at(kingpin::PointId::upper_ball_joint) = {-35, 115.05, -10};
   const Linkage<double> kd = double_linkage(g);
   const Linkage<Fixed> k = fixed_linkage(g);
   static tables::CornerTables t{};
@@ -837,7 +837,7 @@ TEST(Tables, DamperThatIsNotMonotonicIsRefused) {
     CHECK(kingpin::march(k0, down, {0.0, 0.0}, {-0.5, 0.0}).status == kingpin::SolveStatus::ok);
     const kingpin::Vec3<double> path = kingpin::damper_arm_point(k0, up) - kingpin::damper_arm_point(k0, down);
     const kingpin::Vec3<double> across = kingpin::cross(path, kingpin::Vec3<double>{0.0, 0.0, 1.0});
-    g.damper.chassis = g.damper.arm_point + (300.0 / sqrt(kingpin::norm2(across))) * across;
+    g.points.at(kingpin::PointId::damper_chassis) = g.points.at(kingpin::PointId::damper_arm_point) + (300.0 / sqrt(kingpin::norm2(across))) * across;
   }
   const Linkage<double> kd = double_linkage(g);
   CHECK(damper_change(kd, -40.0, 0.0) > 0.0);  // longer at both ends: not monotonic

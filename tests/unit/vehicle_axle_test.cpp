@@ -93,14 +93,14 @@ TEST(VehicleAxle, AckermannOfAHandBuiltLinkage) {
   CHECK(q.x < -150.0);
 
   CornerGeometry<double> g = geometries::parallelogram();
-  g.points.upper_front = {-300, 350, 100};
-  g.points.upper_rear = {-300, 350, -100};
-  g.points.upper_ball_joint = {0, 350, 0};
-  g.points.lower_front = {-300, 100, 100};
-  g.points.lower_rear = {-300, 100, -100};
-  g.points.lower_ball_joint = {0, 100, 0};
-  g.points.tie_rod_outer = p0;
-  g.points.tie_rod_inner = q;
+  g.points.at(kingpin::PointId::upper_front) = {-300, 350, 100};
+  g.points.at(kingpin::PointId::upper_rear) = {-300, 350, -100};
+  g.points.at(kingpin::PointId::upper_ball_joint) = {0, 350, 0};
+  g.points.at(kingpin::PointId::lower_front) = {-300, 100, 100};
+  g.points.at(kingpin::PointId::lower_rear) = {-300, 100, -100};
+  g.points.at(kingpin::PointId::lower_ball_joint) = {0, 100, 0};
+  g.points.at(kingpin::PointId::tie_rod_outer) = p0;
+  g.points.at(kingpin::PointId::tie_rod_inner) = q;
   g.rack_axis = {1.0, 0.0, 0.0};
   const Car car = car_of(g, true, g);
   DOUBLES_EQUAL(1600.0, car.wheelbase(), 0.0);
@@ -136,12 +136,12 @@ TEST(VehicleAxle, AckermannOfAHandBuiltLinkage) {
 TEST(VehicleAxle, AntiGeometryFromKnownSideViewCentres) {
   auto corner = [](double k) {  // k: the upper plane's slope; the lower's is -k
     CornerGeometry<double> g = geometries::parallelogram();
-    g.points.upper_front = {-300, 300 + k * 100, 100};
-    g.points.upper_rear = {-300, 300 - k * 100, -100};
-    g.points.upper_ball_joint = {-20, 300, 0};
-    g.points.lower_front = {-300, 100 - k * 100, 100};
-    g.points.lower_rear = {-300, 100 + k * 100, -100};
-    g.points.lower_ball_joint = {-20, 100, 0};
+    g.points.at(kingpin::PointId::upper_front) = {-300, 300 + k * 100, 100};
+    g.points.at(kingpin::PointId::upper_rear) = {-300, 300 - k * 100, -100};
+    g.points.at(kingpin::PointId::upper_ball_joint) = {-20, 300, 0};
+    g.points.at(kingpin::PointId::lower_front) = {-300, 100 - k * 100, 100};
+    g.points.at(kingpin::PointId::lower_rear) = {-300, 100 + k * 100, -100};
+    g.points.at(kingpin::PointId::lower_ball_joint) = {-20, 100, 0};
     return g;
   };
   const Car car = car_of(corner(0.05), false, corner(-0.05),
@@ -166,12 +166,12 @@ TEST(VehicleAxle, AntiGeometryFromKnownSideViewCentres) {
 // Front anti-dive 100 * 0.65 * 0.1 * 1600 / 300.
 TEST(VehicleAxle, AntiGeometryOfParallelSideViewArms) {
   CornerGeometry<double> g = geometries::parallelogram();
-  g.points.upper_front = {-300, 290, 100};
-  g.points.upper_rear = {-300, 310, -100};
-  g.points.lower_front = {-300, 90, 100};
-  g.points.lower_rear = {-300, 110, -100};
-  g.points.upper_ball_joint = {-20, 300, 0};
-  g.points.lower_ball_joint = {-20, 100, 0};
+  g.points.at(kingpin::PointId::upper_front) = {-300, 290, 100};
+  g.points.at(kingpin::PointId::upper_rear) = {-300, 310, -100};
+  g.points.at(kingpin::PointId::lower_front) = {-300, 90, 100};
+  g.points.at(kingpin::PointId::lower_rear) = {-300, 110, -100};
+  g.points.at(kingpin::PointId::upper_ball_joint) = {-20, 300, 0};
+  g.points.at(kingpin::PointId::lower_ball_joint) = {-20, 100, 0};
   const Car car = car_of(g, false, geometries::parallelogram(),
                          "cg_height = 300.0\ncg_from_front = 800.0\nfront_brake_share = 0.65\n"
                          "front_drive_share = 0.0\nfront_brakes = \"inboard\"\n");

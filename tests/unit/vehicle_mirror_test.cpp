@@ -54,7 +54,7 @@ TEST(VehicleMirror, RightIsTheMirroredLeft) {
     const kingpin::Hardpoints<double>& lp = l.file.corner.points;
     const kingpin::Hardpoints<double>& rp = r.file.corner.points;
     for (int i = 0; i < kingpin::kHardpointCount; ++i)
-      CHECK(std::memcmp(&lp[i], &rp[i], sizeof(kingpin::Vec3<double>)) == 0);
+      CHECK(std::memcmp(&lp.point[i], &rp.point[i], sizeof(kingpin::Vec3<double>)) == 0);
     CHECK(l.lateral == r.lateral && l.forward == r.forward);
     CHECK(l.side == 1.0 && r.side == -1.0);
   }
