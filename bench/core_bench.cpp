@@ -18,8 +18,8 @@ namespace {
 
 using kingpin::fixed::Fixed;
 
-const kingpin::host::GeometryFile& file() {
-  static const kingpin::host::GeometryFile f =
+const kingpin::host::LoadedCorner& file() {
+  static const kingpin::host::LoadedCorner f =
       kingpin::host::load_geometry(KINGPIN_SOURCE_DIR "/examples/fs_front.toml");
   return f;
 }
@@ -27,7 +27,7 @@ const kingpin::host::GeometryFile& file() {
 const kingpin::Linkage<Fixed>& linkage() {
   static const kingpin::Linkage<Fixed> k = [] {
     kingpin::Linkage<Fixed> out{};
-    kingpin::make_linkage(kingpin::host::to_fixed(file().corner), out);
+    kingpin::make_linkage(kingpin::host::to_fixed(file().design.geometry), out);
     return out;
   }();
   return k;
@@ -36,7 +36,7 @@ const kingpin::Linkage<Fixed>& linkage() {
 // One table estimate: the module's per-frame computation.
 void BM_TableEstimate(benchmark::State& state) {
   static const std::unique_ptr<kingpin::tables::CornerTables> t =
-      kingpin::host::build_corner_tables(file());
+      kingpin::host::build_corner_tables(file().design, kingpin::host::build_linkage(file()), file().source);
   int64_t i = 0;
   for (auto _ : state) {
     const Fixed travel = Fixed::from_raw((i * 1000003) % (int64_t{120} << 24) - (int64_t{60} << 24));
@@ -76,8 +76,8 @@ BENCHMARK(BM_FixedSolveCold)->Unit(benchmark::kMicrosecond);
 
 // One table build: configure() over the example's domain: 21 x 21 nodes, 502 check points.
 void BM_TableBuild(benchmark::State& state) {
-  const kingpin::CornerGeometry<Fixed> g = kingpin::host::to_fixed(file().corner);
-  const kingpin::tables::Domain d = kingpin::host::table_domain(file());
+  const kingpin::CornerGeometry<Fixed> g = kingpin::host::to_fixed(file().design.geometry);
+  const kingpin::tables::Domain d = kingpin::host::table_domain(file().design);
   auto t = std::make_unique<kingpin::tables::CornerTables>();
   for (auto _ : state) benchmark::DoNotOptimize(kingpin::module::configure(g, d, *t));
   state.counters["table_bytes"] = static_cast<double>(sizeof t->coefficients);

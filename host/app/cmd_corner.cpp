@@ -32,11 +32,11 @@ void run(const CornerOptions& o) {
                "its rack travel is minus the car's.\n";
   comment += "[vehicle] track is the axle's, contact patch to contact patch.";
   if (is_standard_output(o.output)) {
-    write_geometry(standard_output(), m.file, comment);
+    write_geometry(standard_output(), m.design, comment);
     return;
   }
   OutputFile out(o.output, "-o", {o.car});
-  write_geometry(out.stream(), m.file, comment);
+  write_geometry(out.stream(), m.design, comment);
   out.commit();
 }
 

@@ -260,7 +260,8 @@ void use_dampers(const SensorsOptions& o, Plan& plan) {
   check_dampers(o);
   for (const std::string& text : o.dampers) {
     const auto [slot, path] = parse_damper_option(text);
-    lengths->add(slot, load_geometry(path));
+    const LoadedCorner corner = load_geometry(path);
+    lengths->add(slot, corner.design, corner.source);
     slots += (slots.empty() ? "" : ", ") + std::string(kSlotNames[slot]);
   }
   if (lengths->empty()) return;

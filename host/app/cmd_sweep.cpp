@@ -50,7 +50,7 @@ SweepRequest request_from(const SweepOptions& o) {
 }
 
 // Without --travel and --rack: the file's tables.travel, else -50:50.
-void default_travel(SweepRequest& q, const GeometryFile& g) {
+void default_travel(SweepRequest& q, const CornerDesign& g) {
   if (q.travel.present || q.rack.present) return;
   q.travel.present = true;
   q.travel.from = g.table_travel.present ? g.table_travel.min : -50.0;
@@ -65,17 +65,18 @@ void run(const SweepOptions& o) {
   if (!is_standard_output(o.output)) csv.emplace(o.output, "-o", inputs);
   std::optional<OutputFile> plot;
   if (!o.plot.empty()) plot.emplace(o.plot, "--plot", inputs);
-  const GeometryFile file = load_geometry(o.geometry);
-  default_travel(q, file);
+  const LoadedCorner file = load_geometry(o.geometry);
+  default_travel(q, file.design);
   // Each row goes to the CSV, the summary and the plot as it is solved.
   std::optional<SweepCsvWriter> rows_out;
   if (csv) rows_out.emplace(csv->stream());
   else if (!o.summary) rows_out.emplace(standard_output());
   std::optional<SweepSummary> summary;
-  if (o.summary) summary.emplace(file.corner.points, q);
+  if (o.summary) summary.emplace(file.design.geometry.points, q);
   std::optional<SweepPlot> drawing;
   if (plot) drawing.emplace(o.geometry, q);
-  const EngineSweep sweep = run_sweep(engine, file, q, [&](const SweepRecord& r) {
+  const Linkage<double> exact = build_linkage(file);  // once: the summary reuses it
+  const EngineSweep sweep = run_sweep(engine, file.design, exact, file.source, q, [&](const SweepRecord& r) {
     if (rows_out) rows_out->row(r);
     if (summary) summary->add(r);
     if (drawing) drawing->add(r);
@@ -84,7 +85,7 @@ void run(const SweepOptions& o) {
     std::cerr << "kingpin: warning: " << sweep.clamped_rows << " of " << sweep.rows
               << " rows lie outside the tables' domain; their values are the domain edge's "
                  "(as the module reports them, with Clamped = 1)\n";
-  if (summary) summary->write(standard_output(), design_point(engine, file, q));
+  if (summary) summary->write(standard_output(), design_point(engine, file.design, exact, file.source, q));
   if (drawing) view::draw_with_gnuplot(drawing->figure(), *plot);
   if (csv) csv->commit();
   if (plot) plot->commit();

@@ -70,7 +70,7 @@ void run(const TablesOptions& o) {
   std::optional<OutputFile> header;
   if (!o.emit_cpp.empty())
     header.emplace(o.emit_cpp, "--emit-cpp", std::vector<std::string>{o.geometry, o.car});
-  GeometryFile file;
+  LoadedCorner file;
   std::string source = o.geometry;
   std::string arguments = o.geometry;
   std::string default_name;
@@ -79,14 +79,15 @@ void run(const TablesOptions& o) {
     default_name = rom_identifier_from(o.geometry);
   } else {
     const CarWheel wheel = load_car_wheel(o.car, wheel_words(o.corner));
-    file = wheel.model().file;
+    file = {wheel.model().design, wheel.model().source};
     source = wheel.source();
     arguments = "--car " + o.car + " --corner " + corner_prefix(wheel.id);
     // The car's name alone would be the same for every wheel: the four
     // headers of one car could not be in one program.
     default_name = rom_identifier_from(o.car, corner_prefix(wheel.id));
   }
-  const CornerTablesReport r = configure_corner_tables(file, o.samples);
+  const Linkage<double> exact = build_linkage(file);
+  const CornerTablesReport r = configure_corner_tables(file.design, exact, file.source, o.samples);
   const tables::CornerTables& t = *r.tables;
   const tables::Domain& d = t.domain;
   const uint16_t id = module::tables_id(t);

@@ -2,15 +2,21 @@
 
 namespace kingpin::host {
 
+namespace {
+
+LoadedCorner loaded(const CornerModel& m) { return {m.design, m.source}; }
+
+}  // namespace
+
 CornerGeometries module_geometries(const Car& car) {
   CornerGeometries g;
-  g.front = car.corner(CornerId::fl).file;
+  g.front = loaded(car.corner(CornerId::fl));
   const CornerModel& fr = car.corner(CornerId::fr);
-  if (!fr.mirrored) g.front_right = fr.file;
+  if (!fr.mirrored) g.front_right = loaded(fr);
   if (car.has(CornerId::rl)) {
-    g.rear = car.corner(CornerId::rl).file;
+    g.rear = loaded(car.corner(CornerId::rl));
     const CornerModel& rr = car.corner(CornerId::rr);
-    if (!rr.mirrored) g.rear_right = rr.file;
+    if (!rr.mirrored) g.rear_right = loaded(rr);
   }
   return g;
 }

@@ -28,14 +28,14 @@ std::string worst_of(int q, double error, double travel, double rack, const char
 
 }  // namespace
 
-tables::Domain table_domain(const GeometryFile& g) {
+tables::Domain table_domain(const CornerDesign& g) {
   const Interval travel = g.table_travel.present
                               ? g.table_travel
                               : Interval{true, -kDefaultTableTravelMm, kDefaultTableTravelMm};
   const Interval rack = g.table_rack.present
                             ? g.table_rack
                             : Interval{true, -kDefaultTableRackMm, kDefaultTableRackMm};
-  const bool steered = g.has_rack_table;
+  const bool steered = g.steered;
   return {to_fixed(travel.min), to_fixed(travel.max), steered ? to_fixed(rack.min) : fixed::Fixed(),
           steered ? to_fixed(rack.max) : fixed::Fixed(), steered, g.sensor};
 }
@@ -55,12 +55,12 @@ std::string CornerTablesReport::worst_text() const {
   return worst_of(q, w.error, w.travel, w.rack, "the dense check");
 }
 
-CornerTablesReport configure_corner_tables(const GeometryFile& g, int samples) {
-  const Linkage<double> exact = build_linkage(g);  // the double engine's checks, with their file:line messages
+CornerTablesReport configure_corner_tables(const CornerDesign& g, const Linkage<double>& exact,
+                                           const SourceMap& source, int samples) {
   CornerTablesReport r;
   r.tables = std::make_unique<tables::CornerTables>();
   const tables::Domain d = table_domain(g);
-  r.configured = module::configure(to_fixed(g.corner), d, *r.tables);
+  r.configured = module::configure(to_fixed(g.geometry), d, *r.tables);
   const tables::BuildResult& b = r.configured.build;
   char where[96];
   std::snprintf(where, sizeof where, "travel %.2f mm, rack %.2f mm", to_double(b.travel),
@@ -70,33 +70,35 @@ CornerTablesReport configure_corner_tables(const GeometryFile& g, int samples) {
     case module::ConfigureStatus::over_budget:
       break;
     case module::ConfigureStatus::bad_geometry:
-      throw InputError(g.path + ": the fixed-point core rejects this geometry (fault " +
+      throw InputError(source.path + ": the fixed-point core rejects this geometry (fault " +
                        std::to_string(static_cast<int>(r.configured.geometry.fault)) + ")");
     case module::ConfigureStatus::bad_domain:
-      throw InputError(g.path + ": tables: the domain is empty (min must be less than max)");
+      throw InputError(source.path + ": tables: the domain is empty (min must be less than max)");
     case module::ConfigureStatus::unreachable:
-      throw UnreachableError(g.path + ": tables: the point at " + std::string(where) +
+      throw UnreachableError(source.path + ": tables: the point at " + std::string(where) +
                              " cannot be solved (a link cannot close there, or the linkage "
                              "locks): narrow [tables] travel or rack");
     case module::ConfigureStatus::out_of_range:
-      throw InputError(g.path + ": tables: a characteristic at " + std::string(where) +
+      throw InputError(source.path + ": tables: a characteristic at " + std::string(where) +
                        " does not fit the tables' range (|value| < 32768)");
     case module::ConfigureStatus::damper_not_monotonic:
-      throw InputError(g.path + ":" + std::to_string(g.sensor_line) + ": " + g.sensor_prefix +
+      throw InputError(source.path + ":" + std::to_string(source.sensor_line) + ": " + source.sensor_prefix +
                        "sensor.kind: the damper's length does not change one way with wheel "
                        "travel over the tables' domain (at least " +
                        std::to_string(tables::kMinDamperRatePerMille) +
                        " mm per 1000 mm everywhere), so it cannot stand for the travel: narrow "
-                       "[tables] travel or measure wheel travel" + g.fault_note);
+                       "[tables] travel or measure wheel travel" + source.fault_note);
   }
   r.dense = measure_accuracy(exact, *r.tables, samples);
   return r;
 }
 
-std::unique_ptr<tables::CornerTables> build_corner_tables(const GeometryFile& g) {
-  CornerTablesReport r = configure_corner_tables(g);
+std::unique_ptr<tables::CornerTables> build_corner_tables(const CornerDesign& g,
+                                                          const Linkage<double>& exact,
+                                                          const SourceMap& source) {
+  CornerTablesReport r = configure_corner_tables(g, exact, source);
   if (!r.within_budget())
-    throw InputError(g.path + ": tables: the real-time tables miss the accuracy budget: " +
+    throw InputError(source.path + ": tables: the real-time tables miss the accuracy budget: " +
                      r.worst_text() + "; narrow [tables] travel or rack");
   return std::move(r.tables);
 }

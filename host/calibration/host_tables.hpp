@@ -20,7 +20,7 @@ constexpr int kDenseSamplesPerInterval = 8;     // the host's check, per cell pe
 
 // A steered corner has a [rack] table; a rear corner has none and its
 // tables cover travel only.
-tables::Domain table_domain(const GeometryFile& file);
+tables::Domain table_domain(const CornerDesign& design);
 
 // The tables as configure() built them, its verdict (ok or over_budget),
 // and the dense check of them against the exact double solver.
@@ -35,15 +35,20 @@ struct CornerTablesReport {
   std::string worst_text() const;
 };
 
-// configure() into fresh storage, then the dense check (`samples` per cell
-// per axis). Throws InputError for a bad geometry or domain, UnreachableError
-// for a point the linkage cannot reach; tables over the budget are returned.
-CornerTablesReport configure_corner_tables(const GeometryFile& file,
+// configure() of `design` into fresh storage, then the dense check against
+// `exact`, its double model (build_linkage()), with `samples` per cell per
+// axis. Throws InputError for a bad geometry or domain, UnreachableError for
+// a point the linkage cannot reach, naming the keys `source` gives; tables
+// over the budget are returned.
+CornerTablesReport configure_corner_tables(const CornerDesign& design, const Linkage<double>& exact,
+                                           const SourceMap& source,
                                            int samples = kDenseSamplesPerInterval);
 
 // For the commands that use the tables: as configure_corner_tables(), and
 // InputError when they miss the budget (either check), with the worst error
 // and where.
-std::unique_ptr<tables::CornerTables> build_corner_tables(const GeometryFile& file);
+std::unique_ptr<tables::CornerTables> build_corner_tables(const CornerDesign& design,
+                                                          const Linkage<double>& exact,
+                                                          const SourceMap& source);
 
 }  // namespace kingpin::host

@@ -11,12 +11,17 @@ namespace {
 
 // A front corner steers: without [rack] its tables would have no rack axis
 // and every RackPosition frame would be ignored for it.
-std::shared_ptr<const tables::CornerTables> build_steered(const GeometryFile& g, const char* option) {
-  if (!g.has_rack_table)
-    throw InputError(g.path + ": [" + g.hardpoints_prefix + "rack]: missing table: " + option +
+// The tables of a corner read from a file, its messages naming the file's keys.
+std::unique_ptr<tables::CornerTables> corner_tables(const LoadedCorner& g) {
+  return build_corner_tables(g.design, build_linkage(g), g.source);
+}
+
+std::shared_ptr<const tables::CornerTables> build_steered(const LoadedCorner& g, const char* option) {
+  if (!g.design.steered)
+    throw InputError(g.source.path + ": [" + g.source.hardpoints_prefix + "rack]: missing table: " + option +
                      " takes a steered corner (give its rack axis; an unsteered corner goes "
                      "to --rear)");
-  return build_corner_tables(g);
+  return corner_tables(g);
 }
 
 }  // namespace
@@ -38,8 +43,8 @@ ModuleTables build_module_tables(const CornerGeometries& g) {
   t.corner[0] = build_steered(g.front, "--front");
   t.corner[1] = g.front_right ? build_steered(*g.front_right, "--fr") : t.corner[0];
   if (g.rear) {
-    t.corner[2] = build_corner_tables(*g.rear);
-    t.corner[3] = g.rear_right ? build_corner_tables(*g.rear_right) : t.corner[2];
+    t.corner[2] = corner_tables(*g.rear);
+    t.corner[3] = g.rear_right ? corner_tables(*g.rear_right) : t.corner[2];
   }
   uint16_t id = 0xFFFF;
   for (const auto& c : t.corner)

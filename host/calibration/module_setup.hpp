@@ -25,10 +25,10 @@ struct CornerFiles {
 
 // The same, read: each right corner in the left-hand convention.
 struct CornerGeometries {
-  GeometryFile front;
-  std::optional<GeometryFile> rear;
-  std::optional<GeometryFile> front_right;  // none: mirror the front
-  std::optional<GeometryFile> rear_right;   // none: mirror the rear
+  LoadedCorner front;
+  std::optional<LoadedCorner> rear;
+  std::optional<LoadedCorner> front_right;  // none: mirror the front
+  std::optional<LoadedCorner> rear_right;   // none: mirror the rear
 };
 
 struct ModuleTables {

@@ -181,7 +181,7 @@ class Reader {
   PointMap map_;
 };
 
-void read_hardpoints(const Reader& r, const toml::table& t, GeometryFile& g) {
+void read_hardpoints(const Reader& r, const toml::table& t, LoadedCorner& g) {
   r.only_keys(t, "hardpoints",
               {"upper_front", "upper_rear", "upper_ball_joint", "lower_front",
                "lower_rear", "lower_ball_joint", "tie_rod_inner",
@@ -189,12 +189,12 @@ void read_hardpoints(const Reader& r, const toml::table& t, GeometryFile& g) {
   for (int i = 0; i < kHardpointCount; ++i) {
     const PointInfo& p = kPoints[i];
     const toml::node* n = r.find(t, "hardpoints", p.name, true);
-    g.corner.points.at(p.id) = r.point(*n, std::string(p.table) + "." + p.name);
-    g.point_line[i] = Reader::line_of(*n);
+    g.design.geometry.points.at(p.id) = r.point(*n, std::string(p.table) + "." + p.name);
+    g.source.point_line[i] = Reader::line_of(*n);
   }
 }
 
-void read_wheel(const Reader& r, const toml::table& t, GeometryFile& g) {
+void read_wheel(const Reader& r, const toml::table& t, LoadedCorner& g) {
   r.only_keys(t, "wheel", {"static_camber", "static_toe", "radius"});
   const double camber = r.number(t, "wheel", "static_camber");
   const double toe = r.number(t, "wheel", "static_toe");
@@ -202,23 +202,23 @@ void read_wheel(const Reader& r, const toml::table& t, GeometryFile& g) {
     if (std::fabs(value) >= kMaxStaticAngleDeg)
       r.fail(Reader::line_of(*t.get(key)), std::string("wheel.") + key,
              "must lie strictly within +-45 degrees");
-  g.static_camber_deg = camber;
-  g.corner.static_toe_deg = toe;
+  g.design.static_camber_deg = camber;
+  g.design.geometry.static_toe_deg = toe;
   const double c = camber * kRadPerDeg;
   const double a = toe * kRadPerDeg;
-  g.corner.spin_axis = {std::cos(c) * std::cos(a), -std::sin(c), std::cos(c) * std::sin(a)};
-  const Vec3<double>& wc = g.corner.points.at(PointId::wheel_centre);
+  g.design.geometry.spin_axis = {std::cos(c) * std::cos(a), -std::sin(c), std::cos(c) * std::sin(a)};
+  const Vec3<double>& wc = g.design.geometry.points.at(PointId::wheel_centre);
   if (const toml::node* n = t.get("radius")) {
-    g.corner.wheel_radius = r.number(*n, "wheel.radius");
-    g.radius_line = Reader::line_of(*n);
-    if (!(g.corner.wheel_radius > 0.0))
-      r.fail(g.radius_line, "wheel.radius", "must be positive (mm)");
-    if (!length_in_range(g.corner.wheel_radius))
-      r.fail(g.radius_line, "wheel.radius", "must lie within 10..100000 mm");
+    g.design.geometry.wheel_radius = r.number(*n, "wheel.radius");
+    g.source.radius_line = Reader::line_of(*n);
+    if (!(g.design.geometry.wheel_radius > 0.0))
+      r.fail(g.source.radius_line, "wheel.radius", "must be positive (mm)");
+    if (!length_in_range(g.design.geometry.wheel_radius))
+      r.fail(g.source.radius_line, "wheel.radius", "must lie within 10..100000 mm");
   } else {
-    g.corner.wheel_radius = wc.y / std::cos(c);
-    if (!length_in_range(g.corner.wheel_radius))
-      r.fail(g.point_line[index_of(PointId::wheel_centre)], "hardpoints.wheel_centre",
+    g.design.geometry.wheel_radius = wc.y / std::cos(c);
+    if (!length_in_range(g.design.geometry.wheel_radius))
+      r.fail(g.source.point_line[index_of(PointId::wheel_centre)], "hardpoints.wheel_centre",
              "must lie 10..100000 mm above the ground (the default radius is its height / "
              "cos(static_camber))");
   }
@@ -226,55 +226,55 @@ void read_wheel(const Reader& r, const toml::table& t, GeometryFile& g) {
 
 // Sets only what the tables present give: a table read over another (a
 // vehicle file's right-side [damper] over its left's parts) keeps the rest.
-void read_optional(const Reader& r, const toml::table& root, GeometryFile& g) {
+void read_optional(const Reader& r, const toml::table& root, LoadedCorner& g) {
   if (const toml::table* t = r.table(root, "rack", false)) {
-    g.has_rack_table = true;
+    g.design.steered = true;
     r.only_keys(*t, "rack", {"axis"});
     if (const toml::node* n = t->get("axis")) {
       double given[3];
       r.numbers(*n, "rack.axis", 3, "an array of 3 numbers [x, y, z]", given);
-      g.rack_axis_line = Reader::line_of(*n);
+      g.source.rack_axis_line = Reader::line_of(*n);
       // Scaled by the largest component first, so [1e200, 1e200, 0] is a
       // direction like any other, not an overflow.
       const double scale = std::max({std::fabs(given[0]), std::fabs(given[1]), std::fabs(given[2])});
-      if (!(scale > 0.0)) r.fail(g.rack_axis_line, "rack.axis", "must not be the zero vector");
+      if (!(scale > 0.0)) r.fail(g.source.rack_axis_line, "rack.axis", "must not be the zero vector");
       const Vec3<double> a =
           r.map().direction({given[0] / scale, given[1] / scale, given[2] / scale});
       const double len = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
-      if (!(len > 1e-9)) r.fail(g.rack_axis_line, "rack.axis", "must not be the zero vector");
-      g.rack_axis_given = a;
-      g.corner.rack_axis = {a.x / len, a.y / len, a.z / len};
+      if (!(len > 1e-9)) r.fail(g.source.rack_axis_line, "rack.axis", "must not be the zero vector");
+      g.design.rack_axis_given = a;
+      g.design.geometry.rack_axis = {a.x / len, a.y / len, a.z / len};
     }
   }
   if (const toml::table* t = r.table(root, "vehicle", false)) {
     r.only_keys(*t, "vehicle", {"track"});
     if (const toml::node* n = t->get("track")) {
-      g.corner.has_track = true;
-      g.corner.track = r.number(*n, "vehicle.track");
-      if (!(g.corner.track > 0.0)) r.fail(Reader::line_of(*n), "vehicle.track", "must be positive (mm)");
+      g.design.geometry.has_track = true;
+      g.design.geometry.track = r.number(*n, "vehicle.track");
+      if (!(g.design.geometry.track > 0.0)) r.fail(Reader::line_of(*n), "vehicle.track", "must be positive (mm)");
     }
   }
   if (const toml::table* t = r.table(root, "damper", false)) {
     r.only_keys(*t, "damper", {"chassis", "arm", "arm_point"});
-    g.corner.has_damper = true;
+    g.design.geometry.has_damper = true;
     const toml::node* chassis = r.find(*t, "damper", "chassis", true);
     const toml::node* arm_point = r.find(*t, "damper", "arm_point", true);
     const toml::node* arm = r.find(*t, "damper", "arm", true);
-    g.corner.points.at(PointId::damper_chassis) = r.point(*chassis, "damper.chassis");
-    g.corner.points.at(PointId::damper_arm_point) = r.point(*arm_point, "damper.arm_point");
-    g.point_line[index_of(PointId::damper_chassis)] = Reader::line_of(*chassis);
-    g.point_line[index_of(PointId::damper_arm_point)] = Reader::line_of(*arm_point);
+    g.design.geometry.points.at(PointId::damper_chassis) = r.point(*chassis, "damper.chassis");
+    g.design.geometry.points.at(PointId::damper_arm_point) = r.point(*arm_point, "damper.arm_point");
+    g.source.point_line[index_of(PointId::damper_chassis)] = Reader::line_of(*chassis);
+    g.source.point_line[index_of(PointId::damper_arm_point)] = Reader::line_of(*arm_point);
     const std::string which = arm->value<std::string>().value_or("");
     if (which != "lower" && which != "upper")
       r.fail(Reader::line_of(*arm), "damper.arm", "expected \"lower\" or \"upper\"");
-    g.corner.damper_carrier = which == "upper" ? Body::upper_arm : Body::lower_arm;
+    g.design.geometry.damper_carrier = which == "upper" ? Body::upper_arm : Body::lower_arm;
   }
   if (const toml::table* t = r.table(root, "tables", false)) {
     r.only_keys(*t, "tables", {"travel", "rack"});
-    if (const toml::node* n = t->get("travel")) g.table_travel = r.interval(*n, "tables.travel");
+    if (const toml::node* n = t->get("travel")) g.design.table_travel = r.interval(*n, "tables.travel");
     if (const toml::node* n = t->get("rack")) {
-      g.table_rack = r.interval(*n, "tables.rack");
-      if (!g.has_rack_table)
+      g.design.table_rack = r.interval(*n, "tables.rack");
+      if (!g.design.steered)
         r.fail(Reader::line_of(*n), "tables.rack",
                "the corner has no [" + r.prefix() + "rack] table, so its tables cover travel only");
     }
@@ -283,19 +283,19 @@ void read_optional(const Reader& r, const toml::table& root, GeometryFile& g) {
 
 // [sensor] kind = "wheel_travel" (default) or "damper": a damper
 // potentiometer needs the damper's pick-up points.
-void read_sensor(const Reader& r, const toml::table& root, GeometryFile& g) {
+void read_sensor(const Reader& r, const toml::table& root, LoadedCorner& g) {
   const toml::table* t = r.table(root, "sensor", false);
   if (t == nullptr) return;
   r.only_keys(*t, "sensor", {"kind"});
   const toml::node* n = r.find(*t, "sensor", "kind", true);
-  g.sensor_line = Reader::line_of(*n);
+  g.source.sensor_line = Reader::line_of(*n);
   const std::string kind = n->value<std::string>().value_or("");
   if (kind != "wheel_travel" && kind != "damper")
-    r.fail(g.sensor_line, "sensor.kind", "expected \"wheel_travel\" or \"damper\"");
-  if (kind == "damper" && !g.corner.has_damper)
-    r.fail(g.sensor_line, "sensor.kind",
+    r.fail(g.source.sensor_line, "sensor.kind", "expected \"wheel_travel\" or \"damper\"");
+  if (kind == "damper" && !g.design.geometry.has_damper)
+    r.fail(g.source.sensor_line, "sensor.kind",
            "\"damper\" needs the damper's pick-up points: add a [" + r.prefix() + "damper] table");
-  g.sensor = kind == "damper" ? tables::TravelInput::damper : tables::TravelInput::wheel_travel;
+  g.design.sensor = kind == "damper" ? tables::TravelInput::damper : tables::TravelInput::wheel_travel;
 }
 
 }  // namespace
@@ -327,12 +327,12 @@ std::string read_text_file(const std::string& path, const char* what) {
   return text.str();
 }
 
-GeometryFile parse_geometry(std::string_view text, const std::string& path) {
+LoadedCorner parse_geometry(std::string_view text, const std::string& path) {
   const toml::table root = parse_toml(text, path);
   const Reader r(path);
   r.only_keys(root, "", {"hardpoints", "wheel", "rack", "vehicle", "damper", "tables", "sensor"});
-  GeometryFile g;
-  g.path = path;
+  LoadedCorner g;
+  g.source.path = path;
   read_hardpoints(r, *r.table(root, "hardpoints", true), g);
   read_wheel(r, *r.table(root, "wheel", true), g);
   read_optional(r, root, g);
@@ -340,7 +340,7 @@ GeometryFile parse_geometry(std::string_view text, const std::string& path) {
   return g;
 }
 
-GeometryFile load_geometry(const std::string& path) {
+LoadedCorner load_geometry(const std::string& path) {
   return parse_geometry(read_text_file(path, "geometry file"), path);
 }
 
@@ -385,72 +385,63 @@ std::string TomlFields::text(const toml::node& n, const std::string& key) const 
   return n.value<std::string>().value_or("");
 }
 
-void TomlFields::hardpoints(const toml::table& parent, GeometryFile& g) const {
+void TomlFields::hardpoints(const toml::table& parent, LoadedCorner& g) const {
   const Reader r = reader_of(path_, prefix_, map_);
   read_hardpoints(r, *r.table(parent, "hardpoints", true), g);
-  g.hardpoints_prefix = prefix_;
+  g.source.hardpoints_prefix = prefix_;
 }
 
-void TomlFields::wheel(const toml::table& parent, GeometryFile& g) const {
+void TomlFields::wheel(const toml::table& parent, LoadedCorner& g) const {
   const Reader r = reader_of(path_, prefix_, map_);
   read_wheel(r, *r.table(parent, "wheel", true), g);
-  g.wheel_prefix = prefix_;
+  g.source.wheel_prefix = prefix_;
 }
 
-void TomlFields::optional_parts(const toml::table& parent, GeometryFile& g) const {
+void TomlFields::optional_parts(const toml::table& parent, LoadedCorner& g) const {
   read_optional(reader_of(path_, prefix_, map_), parent, g);
-  if (g.corner.has_damper) g.damper_prefix = prefix_;
+  if (g.design.geometry.has_damper) g.source.damper_prefix = prefix_;
 }
 
-void TomlFields::sensor(const toml::table& parent, GeometryFile& g) const {
+void TomlFields::sensor(const toml::table& parent, LoadedCorner& g) const {
   if (parent.get("sensor") == nullptr) return;
   read_sensor(reader_of(path_, prefix_, map_), parent, g);
-  g.sensor_prefix = prefix_;
+  g.source.sensor_prefix = prefix_;
 }
 
 namespace {
 
-// A point's key as its file names it: "hardpoints.lower_rear", or in a
-// vehicle file "front.right.hardpoints.lower_rear".
-std::string point_key(const GeometryFile& g, int point) {
-  const bool damper = point >= static_cast<int>(PointId::damper_chassis);
-  return (damper ? g.damper_prefix : g.hardpoints_prefix) + kPoints[point].table + "." +
-         kPoints[point].name;
-}
-
 // The largest coordinate of the file's points, for a check that overflowed.
-std::string overflowed(const GeometryFile& g, int& line, std::string& key) {
+std::string overflowed(const CornerGeometry<double>& g, const SourceMap& source, int& line,
+                       std::string& key) {
   double largest = -1.0;
-  const int count = g.corner.has_damper ? kPointCount : kHardpointCount;
+  const int count = g.has_damper ? kPointCount : kHardpointCount;
   for (int i = 0; i < count; ++i) {
-    const Vec3<double>& p = g.corner.points.at(kPoints[i].id);
+    const Vec3<double>& p = g.points.at(kPoints[i].id);
     const double m = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
     if (m > largest) {
       largest = m;
-      line = g.point_line[i];
-      key = point_key(g, i);
+      line = source.point_line[i];
+      key = source.key_of(kPoints[i].id);
     }
   }
   return "coordinates too large to compute with (" + format_number(largest) +
          " mm): the geometry checks overflow";
 }
 
-std::string describe(const GeometryFile& g, const GeometryCheck<double>& c,
-                     int& line, std::string& key) {
-  if (!std::isfinite(c.value)) return overflowed(g, line, key);
-  const int a = static_cast<int>(c.point_a);
-  const int b = static_cast<int>(c.point_b);
-  line = g.point_line[a];
-  key = point_key(g, a);
+std::string describe(const CornerGeometry<double>& g, const SourceMap& source,
+                     const GeometryCheck<double>& c, int& line, std::string& key) {
+  if (!std::isfinite(c.value)) return overflowed(g, source, line, key);
+  line = source.line_of(c.point_a);
+  key = source.key_of(c.point_a);
   switch (c.fault) {
     case GeometryFault::coincident_points:
-      line = g.point_line[b];
-      key = point_key(g, b);
+      line = source.line_of(c.point_b);
+      key = source.key_of(c.point_b);
       if ((c.point_a == PointId::upper_front && c.point_b == PointId::upper_rear) ||
           (c.point_a == PointId::lower_front && c.point_b == PointId::lower_rear))
-        return "zero-length pivot axis: coincides with " + point_key(g, a) + " (" +
+        return "zero-length pivot axis: coincides with " + source.key_of(c.point_a) + " (" +
                format_fixed(c.value, 4) + " mm apart)";
-      return "coincides with " + point_key(g, a) + " (" + format_fixed(c.value, 4) +
+      return "coincides with " + source.key_of(c.point_a) + " (" + format_fixed(c.value, 4) +
              " mm apart; points must be at least 0.001 mm apart)";
     case GeometryFault::ball_joint_on_axis:
       return "lies on its wishbone's pivot axis (" + format_fixed(c.value, 4) +
@@ -462,13 +453,13 @@ std::string describe(const GeometryFile& g, const GeometryCheck<double>& c,
       return "must be above hardpoints.lower_ball_joint (it is " + format_fixed(c.value, 4) +
              " mm above it)";
     case GeometryFault::bad_wheel_radius:
-      line = g.radius_line;
-      key = g.wheel_prefix + "wheel.radius";
+      line = source.radius_line;
+      key = source.wheel_prefix + "wheel.radius";
       return "must be positive (mm)";
     case GeometryFault::contact_point_off_origin:
       return "inconsistent design position: the contact point from the wheel centre, "
              "wheel.static_camber, wheel.static_toe and the radius (" +
-             format_fixed(g.corner.wheel_radius, 4) + " mm) lies " + format_fixed(c.value, 4) +
+             format_fixed(g.wheel_radius, 4) + " mm) lies " + format_fixed(c.value, 4) +
              " mm from the origin; the origin must be the design contact-patch centre "
              "(tolerance " + std::to_string(kContactPointToleranceMm) + " mm)";
     case GeometryFault::design_locked:
@@ -478,9 +469,9 @@ std::string describe(const GeometryFile& g, const GeometryCheck<double>& c,
       if (c.point_a == PointId::damper_arm_point)
         return "lies on its wishbone's pivot axis (" + format_fixed(c.value, 4) +
                " mm from it): it never moves, so there is no motion ratio";
-      line = g.point_line[b];
-      key = point_key(g, b);
-      return "coincides with " + point_key(g, a) + ": the damper has no length";
+      line = source.line_of(c.point_b);
+      key = source.key_of(c.point_b);
+      return "coincides with " + source.key_of(c.point_a) + ": the damper has no length";
     case GeometryFault::out_of_range:
       return "lies outside the coordinate range every engine supports: each coordinate within +-" +
              std::to_string(kMaxCoordinateMm) + " mm of the origin (the design contact-patch "
@@ -489,7 +480,7 @@ std::string describe(const GeometryFile& g, const GeometryCheck<double>& c,
       key = "vehicle.track";
       return "must be positive (mm)";
     case GeometryFault::bad_rack_axis:
-      line = g.rack_axis_line;
+      line = source.rack_axis_line;
       key = "rack.axis";
       return "must be a direction (a non-zero vector of finite numbers)";
     case GeometryFault::bad_spin_axis:
@@ -504,15 +495,19 @@ std::string describe(const GeometryFile& g, const GeometryCheck<double>& c,
 
 }  // namespace
 
-Linkage<double> build_linkage(const GeometryFile& file) {
+Linkage<double> build_linkage(const CornerDesign& design, const SourceMap& source) {
   Linkage<double> k{};
-  const GeometryCheck<double> check = make_linkage(file.corner, k);
+  const GeometryCheck<double> check = make_linkage(design.geometry, k);
   if (check.fault == GeometryFault::none) return k;
   int line = 0;
   std::string key;
-  const std::string problem = describe(file, check, line, key);
-  throw InputError(file.path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + key +
-                   ": " + problem + file.fault_note);
+  const std::string problem = describe(design.geometry, source, check, line, key);
+  throw InputError(source.path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + key +
+                   ": " + problem + source.fault_note);
+}
+
+Linkage<double> build_linkage(const LoadedCorner& corner) {
+  return build_linkage(corner.design, corner.source);
 }
 
 Linkage<double> load_linkage(const std::string& path) { return build_linkage(load_geometry(path)); }

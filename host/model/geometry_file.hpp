@@ -9,16 +9,10 @@
 #include "kinematics/corner_geometry.hpp"
 #include "kinematics/linkage.hpp"
 #include "common/math_double.hpp"
-#include "tables/corner_tables.hpp"
+#include "model/corner_design.hpp"
+#include "model/source_map.hpp"
 
 namespace kingpin::host {
-
-// An optional [min, max] interval in mm.
-struct Interval {
-  bool present = false;
-  double min = 0.0;
-  double max = 0.0;
-};
 
 // How the points of a file's tables become the corner's: each coordinate
 // of the result is a signed coordinate of the point as given, less a shift
@@ -36,42 +30,24 @@ struct PointMap {
   Vec3<double> point(const Vec3<double>& v) const { return direction(v) - shift; }
 };
 
-struct GeometryFile {
-  std::string path;
-  // All zero but the rack axis, +X until a [rack] table says otherwise.
-  CornerGeometry<double> corner{{}, {}, 0.0, 0.0, {1.0, 0.0, 0.0}, false, 0.0, false, Body::lower_arm};
-  double static_camber_deg = 0.0;
-  bool has_rack_table = false;  // [rack] given: a steered corner
-  Vec3<double> rack_axis_given = {1.0, 0.0, 0.0};  // rack.axis as given (re-framed), before normalising
-  Interval table_travel;        // [tables] travel
-  Interval table_rack;          // [tables] rack
-  // [sensor] kind: what the corner's RideHeight Travel signal measures.
-  tables::TravelInput sensor = tables::TravelInput::wheel_travel;
-  int sensor_line = 0;
-  // Source line of each point's key, by PointId, for geometric error reports.
-  int point_line[kPointCount] = {};
-  int radius_line = 0;
-  int rack_axis_line = 0;
-  // Where the keys of the points, the damper, the wheel and the sensor
-  // live: "" in a corner file, "front." or "front.right." in a vehicle file;
-  // and what a geometric error adds (e.g. which corner a mirrored table was
-  // for).
-  std::string hardpoints_prefix;
-  std::string damper_prefix;
-  std::string wheel_prefix;
-  std::string sensor_prefix;
-  std::string fault_note;
+// A corner read from a file: its design, and where each number was written
+// (for messages only).
+struct LoadedCorner {
+  CornerDesign design;
+  SourceMap source;
 };
 
 // Parses `text` as if read from `path`.
-GeometryFile parse_geometry(std::string_view text, const std::string& path);
+LoadedCorner parse_geometry(std::string_view text, const std::string& path);
 
 // Reads and parses the file at `path`.
-GeometryFile load_geometry(const std::string& path);
+LoadedCorner load_geometry(const std::string& path);
 
-// The solver's model of the corner; InputError when the design cannot be
-// solved (coincident points, ball joint on its axis, ...).
-Linkage<double> build_linkage(const GeometryFile& file);
+// The solver's model of `design`; InputError, naming the key `source` says
+// the fault is at, when the design cannot be solved (coincident points,
+// ball joint on its axis, ...).
+Linkage<double> build_linkage(const CornerDesign& design, const SourceMap& source);
+Linkage<double> build_linkage(const LoadedCorner& corner);
 
 // Both in one step.
 Linkage<double> load_linkage(const std::string& path);

@@ -22,10 +22,10 @@ std::string shortest_decimal(double v) {
   return s;
 }
 
-void write_geometry(std::ostream& out, const GeometryFile& g, const std::string& comment) {
+void write_geometry(std::ostream& out, const CornerDesign& g, const std::string& comment) {
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) out << (line.empty() ? "#" : "# " + line) << '\n';
-  const CornerGeometry<double>& c = g.corner;
+  const CornerGeometry<double>& c = g.geometry;
   const Hardpoints<double>& h = c.points;
   out << "\n[hardpoints]\n";
   for (int i = 0; i < kHardpointCount; ++i) {
@@ -37,7 +37,7 @@ void write_geometry(std::ostream& out, const GeometryFile& g, const std::string&
       << "static_camber = " << shortest_decimal(g.static_camber_deg) << '\n'
       << "static_toe    = " << shortest_decimal(c.static_toe_deg) << '\n'
       << "radius        = " << shortest_decimal(c.wheel_radius) << '\n';
-  if (g.has_rack_table) out << "\n[rack]\naxis = " << point(g.rack_axis_given) << '\n';
+  if (g.steered) out << "\n[rack]\naxis = " << point(g.rack_axis_given) << '\n';
   if (c.has_track) out << "\n[vehicle]\ntrack = " << shortest_decimal(c.track) << '\n';
   if (c.has_damper)
     out << "\n[damper]\n"

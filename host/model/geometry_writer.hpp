@@ -1,5 +1,5 @@
 // Writing a corner geometry file (the format parse_geometry() reads) from a
-// GeometryFile: what `kingpin corner` makes of a vehicle file's wheel.
+// corner design: what `kingpin corner` makes of a vehicle file's wheel.
 // Numbers are written in their shortest form that reads back as the same
 // double, so the file written is the corner solved, bit for bit.
 #pragma once
@@ -7,12 +7,12 @@
 #include <ostream>
 #include <string>
 
-#include "model/geometry_file.hpp"
+#include "model/corner_design.hpp"
 
 namespace kingpin::host {
 
 // `comment`: lines put at the top as TOML comments.
-void write_geometry(std::ostream& out, const GeometryFile& g, const std::string& comment);
+void write_geometry(std::ostream& out, const CornerDesign& g, const std::string& comment);
 
 // The shortest decimal that reads back as `v`.
 std::string shortest_decimal(double v);

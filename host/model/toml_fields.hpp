@@ -47,12 +47,12 @@ class TomlFields {
   // [wheel] (required; read after the hardpoints, its default radius is the
   // mapped wheel centre's y / cos(camber)); [rack], [damper], [tables] and
   // [vehicle] when present. Points and the rack axis go through the map.
-  void hardpoints(const toml::table& parent, GeometryFile& g) const;
-  void wheel(const toml::table& parent, GeometryFile& g) const;
-  void optional_parts(const toml::table& parent, GeometryFile& g) const;
+  void hardpoints(const toml::table& parent, LoadedCorner& g) const;
+  void wheel(const toml::table& parent, LoadedCorner& g) const;
+  void optional_parts(const toml::table& parent, LoadedCorner& g) const;
   // [sensor] when present (kind "wheel_travel" or "damper"; "damper" needs
   // the damper g has by then): read after the parts, as a corner file's.
-  void sensor(const toml::table& parent, GeometryFile& g) const;
+  void sensor(const toml::table& parent, LoadedCorner& g) const;
 
  private:
   std::string path_;

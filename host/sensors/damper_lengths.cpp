@@ -20,15 +20,15 @@ std::pair<int, std::string> parse_damper_option(const std::string& text) {
   throw InputError("--damper " + text + ": expected FL, FR, RL or RR before '='");
 }
 
-void DamperLengths::add(int slot, const GeometryFile& file) {
+void DamperLengths::add(int slot, const CornerDesign& design, const SourceMap& source) {
   if (slot < 1 || slot >= kSensorSlots) throw InputError("--damper: only FL, FR, RL and RR have dampers");
-  if (!file.corner.has_damper)
-    throw InputError(file.path + ": --damper " + kSlotNames[slot] +
+  if (!design.geometry.has_damper)
+    throw InputError(source.path + ": --damper " + kSlotNames[slot] +
                      ": the geometry has no [damper] table to take the length from");
   auto c = std::make_shared<Corner>();
-  c->path = file.path;
-  c->linkage = build_linkage(file);
-  c->steered = file.has_rack_table;
+  c->path = source.path;
+  c->linkage = build_linkage(design, source);
+  c->steered = design.steered;
   c->pose = design_pose(c->linkage);
   c->design_length = damper_length(c->linkage, c->pose);
   corners_[static_cast<size_t>(slot)] = c;

@@ -20,8 +20,9 @@ namespace kingpin::host {
 class DamperLengths {
  public:
   // `slot` (1..4: FL..RR, kSlotNames order) carries the damper length of
-  // `file`'s corner; InputError without a [damper] table, or for the rack.
-  void add(int slot, const GeometryFile& file);
+  // `design`; InputError (naming what `source` gives) without a [damper]
+  // table, when the design cannot be solved, or for the rack.
+  void add(int slot, const CornerDesign& design, const SourceMap& source);
   bool empty() const;
 
   // Rewrites the Travel raws of the damper slots of `c` (not-available

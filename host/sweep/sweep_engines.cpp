@@ -10,19 +10,20 @@
 namespace kingpin::host {
 namespace {
 
-void sweep_fixed(const GeometryFile& file, const Linkage<double>& exact, const SweepRequest& q,
-                 const SweepRowSink& on_row) {
+void sweep_fixed(const CornerDesign& design, const Linkage<double>& exact, const SourceMap& source,
+                 const SweepRequest& q, const SweepRowSink& on_row) {
   Linkage<fixed::Fixed> k{};
-  if (make_linkage(to_fixed(file.corner), k).fault != GeometryFault::none)
-    throw InputError(file.path + ": the fixed-point core rejects this geometry");
+  if (make_linkage(to_fixed(design.geometry), k).fault != GeometryFault::none)
+    throw InputError(source.path + ": the fixed-point core rejects this geometry");
   const auto convert = [](double v) { return to_fixed(v); };
   sweep_solve(k, q, convert, exact, [&on_row](const SolvedRow<fixed::Fixed>& row) {
     on_row(record_of({row.step, row.target, to_double(row.values), row.iterations}));
   });
 }
 
-size_t sweep_table(const GeometryFile& file, const SweepRequest& q, const SweepRowSink& on_row) {
-  const std::unique_ptr<tables::CornerTables> t = build_corner_tables(file);
+size_t sweep_table(const CornerDesign& design, const Linkage<double>& exact, const SourceMap& source,
+                   const SweepRequest& q, const SweepRowSink& on_row) {
+  const std::unique_ptr<tables::CornerTables> t = build_corner_tables(design, exact, source);
   size_t clamped = 0;
   const size_t count = sweep_size(q);
   for (size_t i = 0; i < count; ++i) {
@@ -43,11 +44,10 @@ Engine parse_engine(const std::string& name) {
   throw InputError("--engine " + name + ": expected double, fixed or table");
 }
 
-EngineSweep run_sweep(Engine engine, const GeometryFile& file, const SweepRequest& q,
-                      const SweepRowSink& on_row) {
-  const Linkage<double> exact = build_linkage(file);
-  if (q.rack.present && !file.has_rack_table)
-    throw InputError(file.path + ": --rack: the corner has no [rack] table (a rear corner's "
+EngineSweep run_sweep(Engine engine, const CornerDesign& design, const Linkage<double>& exact,
+                      const SourceMap& source, const SweepRequest& q, const SweepRowSink& on_row) {
+  if (q.rack.present && !design.steered)
+    throw InputError(source.path + ": --rack: the corner has no [rack] table (a rear corner's "
                      "toe link does not move); add [rack] to steer it");
   EngineSweep out;
   out.rows = sweep_size(q);
@@ -57,10 +57,10 @@ EngineSweep run_sweep(Engine engine, const GeometryFile& file, const SweepReques
                   [&on_row](const SolvedRow<double>& row) { on_row(record_of(row)); });
       break;
     case Engine::fixed_point:
-      sweep_fixed(file, exact, q, on_row);
+      sweep_fixed(design, exact, source, q, on_row);
       break;
     case Engine::table:
-      out.clamped_rows = sweep_table(file, q, on_row);
+      out.clamped_rows = sweep_table(design, exact, source, q, on_row);
       break;
   }
   return out;

@@ -26,8 +26,11 @@ struct EngineSweep {
   size_t clamped_rows = 0;  // table engine: rows outside the tables' domain
 };
 
-// Runs the request, handing each row to `on_row` in order as it is made.
-EngineSweep run_sweep(Engine engine, const GeometryFile& file, const SweepRequest& request,
+// Runs the request on `design`, whose exact model is `exact`, handing each
+// row to `on_row` in order as it is made; `source` names the design in the
+// engines' error messages.
+EngineSweep run_sweep(Engine engine, const CornerDesign& design, const Linkage<double>& exact,
+                      const SourceMap& source, const SweepRequest& request,
                       const SweepRowSink& on_row);
 
 }  // namespace kingpin::host

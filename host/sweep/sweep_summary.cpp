@@ -27,12 +27,14 @@ constexpr Quantity kQuantities[] = {
 };
 
 // Rows at design - h, design, design + h along one input.
-std::vector<SweepRecord> around_design(Engine engine, const GeometryFile& file, bool rack) {
+std::vector<SweepRecord> around_design(Engine engine, const CornerDesign& design,
+                                       const Linkage<double>& exact, const SourceMap& source,
+                                       bool rack) {
   SweepRequest q;
   q.steps = 2;
   (rack ? q.rack : q.travel) = {true, -kGradientStep, kGradientStep};
   std::vector<SweepRecord> rows;
-  run_sweep(engine, file, q, [&rows](const SweepRecord& r) { rows.push_back(r); });
+  run_sweep(engine, design, exact, source, q, [&rows](const SweepRecord& r) { rows.push_back(r); });
   return rows;
 }
 
@@ -62,10 +64,11 @@ std::string number(const std::optional<double>& v, int decimals) {
 
 }  // namespace
 
-DesignPoint design_point(Engine engine, const GeometryFile& file, const SweepRequest& q) {
+DesignPoint design_point(Engine engine, const CornerDesign& design, const Linkage<double>& exact,
+                         const SourceMap& source, const SweepRequest& q) {
   DesignPoint p;
-  const Hardpoints<double>& h = file.corner.points;
-  const std::vector<SweepRecord> t = around_design(engine, file, /*rack=*/false);
+  const Hardpoints<double>& h = design.geometry.points;
+  const std::vector<SweepRecord> t = around_design(engine, design, exact, source, /*rack=*/false);
   p.value = t[1];
   p.ic_at_infinity = !p.value[sweep_column("fvic_x")] && front_view_turn(h, p.value) != 0;
   const auto turns = [&](const std::vector<SweepRecord>& three) {
@@ -77,7 +80,7 @@ DesignPoint design_point(Engine engine, const GeometryFile& file, const SweepReq
     p.ic_at_infinity = p.ic_at_infinity || turns(t);
   }
   if (swept(q.rack)) {
-    const std::vector<SweepRecord> r = around_design(engine, file, /*rack=*/true);
+    const std::vector<SweepRecord> r = around_design(engine, design, exact, source, /*rack=*/true);
     p.has_rack = true;
     p.per_mm_rack = central_difference(r[0], r[2]);
     p.ic_at_infinity = p.ic_at_infinity || turns(r);

@@ -29,7 +29,8 @@ struct DesignPoint {
   bool ic_at_infinity = false;
 };
 
-DesignPoint design_point(Engine engine, const GeometryFile& file, const SweepRequest& request);
+DesignPoint design_point(Engine engine, const CornerDesign& design, const Linkage<double>& exact,
+                         const SourceMap& source, const SweepRequest& request);
 
 // The summary of a sweep, from its rows one at a time (memory does not grow
 // with them): each characteristic's min/max, where the front-view instant

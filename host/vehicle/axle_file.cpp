@@ -33,24 +33,24 @@ struct AxleTables {
 // radius, whether typed or taken from the left's wheel centre, so that a
 // right wheel centre off the left's height shows as its contact patch off
 // the ground.
-GeometryFile read_corner(const std::string& path, const VehicleFrame& frame, const AxleTables& t,
-                         Side side, const GeometryFile* left_corner) {
+LoadedCorner read_corner(const std::string& path, const VehicleFrame& frame, const AxleTables& t,
+                         Side side, const CornerModel* left_corner) {
   const std::string left_prefix = std::string(t.name) + ".";
   const std::string right_prefix = left_prefix + "right.";
   const TomlFields left(path, left_prefix, corner_map(frame, 1.0));
   const TomlFields right(path, right_prefix, corner_map(frame, -1.0));
   const bool own = side == Side::right && t.right != nullptr;
   auto has = [&](const char* part) { return own && t.right->get(part) != nullptr; };
-  GeometryFile g;
-  g.path = path;
+  LoadedCorner g;
+  g.source.path = path;
   if (has("hardpoints")) right.hardpoints(*t.right, g); else left.hardpoints(*t.left, g);
   if (has("wheel")) {
     right.wheel(*t.right, g);
   } else {
     left.wheel(*t.left, g);
     if (left_corner != nullptr) {
-      g.corner.wheel_radius = left_corner->corner.wheel_radius;
-      g.radius_line = left_corner->radius_line;
+      g.design.geometry.wheel_radius = left_corner->design.geometry.wheel_radius;
+      g.source.radius_line = left_corner->source.radius_line;
     }
   }
   // The left's [rack], [damper] and [tables] (mirrored for the right), then
@@ -60,13 +60,13 @@ GeometryFile read_corner(const std::string& path, const VehicleFrame& frame, con
   if (has("damper")) right.optional_parts(*t.right, g);  // [damper] only: only_keys saw to that
   left.sensor(*t.left, g);
   if (has("sensor")) right.sensor(*t.right, g);
-  if (side == Side::right && g.has_rack_table) {
+  if (side == Side::right && g.design.steered) {
     // One rack moves both tie-rod inners the same way: for the mirrored
     // right corner, whose rack is minus the car's, its axis is the left's
     // with the vertical and fore-aft parts turned round.
-    g.rack_axis_given = {g.rack_axis_given.x, -g.rack_axis_given.y, -g.rack_axis_given.z};
-    g.corner.rack_axis = {g.corner.rack_axis.x, -g.corner.rack_axis.y, -g.corner.rack_axis.z};
-    if (g.table_rack.present) g.table_rack = {true, -g.table_rack.max, -g.table_rack.min};
+    g.design.rack_axis_given = {g.design.rack_axis_given.x, -g.design.rack_axis_given.y, -g.design.rack_axis_given.z};
+    g.design.geometry.rack_axis = {g.design.geometry.rack_axis.x, -g.design.geometry.rack_axis.y, -g.design.geometry.rack_axis.z};
+    if (g.design.table_rack.present) g.design.table_rack = {true, -g.design.table_rack.max, -g.design.table_rack.min};
   }
   return g;
 }
@@ -83,28 +83,28 @@ bool right_sides(const std::string& prefix) {  // "front.right."
   return prefix.size() > tail.size() && prefix.compare(prefix.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-HeightKey height_key(const GeometryFile& g) {
+HeightKey height_key(const SourceMap& g) {
   if (!right_sides(g.hardpoints_prefix) && right_sides(g.wheel_prefix) && g.radius_line > 0)
     return {g.radius_line, g.wheel_prefix + "wheel.radius"};
   return {g.point_line[index_of(PointId::wheel_centre)], g.hardpoints_prefix + "hardpoints.wheel_centre"};
 }
 
-[[noreturn]] void fail_at(const GeometryFile& g, const HeightKey& k, const std::string& problem) {
+[[noreturn]] void fail_at(const SourceMap& g, const HeightKey& k, const std::string& problem) {
   throw InputError(g.path + ":" + std::to_string(k.line) + ": " + k.key + ": " + problem);
 }
 
 // Places a corner: its frame's origin on the ground at its design contact
 // patch, its points shifted to it.
-CornerModel place(GeometryFile g, CornerId id) {
+CornerModel place(LoadedCorner g, CornerId id) {
   CornerModel m;
   m.side = id == CornerId::fl || id == CornerId::rl ? 1.0 : -1.0;
-  CornerGeometry<double>& c = g.corner;
+  CornerGeometry<double>& c = g.design.geometry;
   const Vec3<double> cp = contact_point(c.points.at(PointId::wheel_centre), c.spin_axis, c.wheel_radius);
-  const HeightKey key = height_key(g);
-  const auto fail = [&](const std::string& problem) { fail_at(g, key, problem); };
+  const HeightKey key = height_key(g.source);
+  const auto fail = [&](const std::string& problem) { fail_at(g.source, key, problem); };
   if (!(std::fabs(cp.y) <= kGroundToleranceMm))
     fail("the " + std::string(corner_name(id)) + " contact patch (from the wheel centre, " +
-         g.wheel_prefix + "wheel and the radius) lies " + format_fixed(cp.y, 3) +
+         g.source.wheel_prefix + "wheel and the radius) lies " + format_fixed(cp.y, 3) +
          " mm above the ground; it must be on it within 1 mm (frame.ground is the ground's "
          "coordinate on the up axis)");
   if (!(cp.x > 0.0))
@@ -121,7 +121,7 @@ CornerModel place(GeometryFile g, CornerId id) {
     if (outboard > 0.0) continue;
     const char* own = m.side > 0 ? "left" : "right";
     const char* other = m.side > 0 ? "right" : "left";
-    throw InputError(g.path + ":" + std::to_string(g.point_line[i]) + ": " + g.hardpoints_prefix +
+    throw InputError(g.source.path + ":" + std::to_string(g.source.point_line[i]) + ": " + g.source.hardpoints_prefix +
                      kPoints[i].table + "." + kPoints[i].name + ": " +
                      (outboard == 0.0 ? std::string("lies on the car's centre plane")
                                       : "lies " + format_fixed(-outboard, 3) + " mm " + other +
@@ -140,10 +140,11 @@ CornerModel place(GeometryFile g, CornerId id) {
   m.ground_offset = cp.y;
   const Vec3<double> origin = {m.lateral, 0.0, m.forward};
   for (Vec3<double>& p : c.points.point) p = p - origin;
-  g.fault_note = std::string(" (the ") + corner_name(id) + " wheel" +
+  g.source.fault_note = std::string(" (the ") + corner_name(id) + " wheel" +
                  (id == CornerId::fr || id == CornerId::rr ? ", in the right side's mirrored frame" : "") +
                  ")";
-  m.file = std::move(g);
+  m.design = g.design;
+  m.source = std::move(g.source);
   return m;
 }
 
@@ -166,29 +167,29 @@ AxleModel read_axle(const std::string& path, const VehicleFrame& frame, const to
     f.only_keys(*right, std::string(name) + ".right", {"hardpoints", "wheel", "damper", "sensor"});
   const AxleTables tables = {name, t, right};
   for (Side s : {Side::left, Side::right}) {
-    GeometryFile g = read_corner(path, frame, tables, s, s == Side::right ? &a.side[0].file : nullptr);
+    LoadedCorner g = read_corner(path, frame, tables, s, s == Side::right ? &a.side[0] : nullptr);
     CornerModel m = place(std::move(g), corner_of(axle, s));
     m.mirrored = s == Side::right && right == nullptr;
     a.side[static_cast<size_t>(s)] = std::move(m);
   }
   CornerModel& l = a.side[0];
   CornerModel& r = a.side[1];
-  a.steered = l.file.has_rack_table;
+  a.steered = l.design.steered;
   // Contact patch to contact patch, as the hard points put them.
-  const CornerGeometry<double>& lg = l.file.corner;
-  const CornerGeometry<double>& rg = r.file.corner;
+  const CornerGeometry<double>& lg = l.design.geometry;
+  const CornerGeometry<double>& rg = r.design.geometry;
   const Vec3<double> lcp = l.to_body(contact_point(lg.points.at(PointId::wheel_centre), lg.spin_axis, lg.wheel_radius));
   const Vec3<double> rcp = r.to_body(contact_point(rg.points.at(PointId::wheel_centre), rg.spin_axis, rg.wheel_radius));
   a.track = lcp.y - rcp.y;
   if (!(std::fabs(l.ground_offset - r.ground_offset) <= kGroundToleranceMm))
-    fail_at(r.file, height_key(r.file),
+    fail_at(r.source, height_key(r.source),
             "the " + std::string(corner_name(corner_of(axle, Side::right))) + " wheel meets the ground " +
                 format_fixed(r.ground_offset - l.ground_offset, 3) +
                 " mm above the left; left and right must meet it at one height within 1 mm");
   for (CornerModel* m : {&l, &r}) {
-    m->file.corner.has_track = true;
-    m->file.corner.track = a.track;
-    m->linkage = build_linkage(m->file);
+    m->design.geometry.has_track = true;
+    m->design.geometry.track = a.track;
+    m->linkage = build_linkage(m->design, m->source);
   }
   a.x = 0.5 * (l.to_body(lg.points.at(PointId::wheel_centre)).x + r.to_body(rg.points.at(PointId::wheel_centre)).x);
   return a;

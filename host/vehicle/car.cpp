@@ -28,7 +28,7 @@ Vec3<double> CornerModel::to_corner_direction(const Vec3<double>& b) const {
 
 Vec3<double> Car::contact_patch(CornerId c) const {
   const CornerModel& m = corner(c);
-  const CornerGeometry<double>& g = m.file.corner;
+  const CornerGeometry<double>& g = m.design.geometry;
   const Vec3<double> cp = contact_point(g.points.at(PointId::wheel_centre), g.spin_axis, g.wheel_radius);
   const Vec3<double> b = m.to_body(cp);
   return {b.x, b.y, 0.0};

@@ -38,8 +38,9 @@ const char* corner_name(CornerId c);
 const char* corner_prefix(CornerId c);
 
 struct CornerModel {
-  GeometryFile file;        // this wheel's corner file (corner frame)
+  CornerDesign design;      // this wheel's corner (corner frame)
   Linkage<double> linkage;  // and its solver model
+  SourceMap source;         // where the vehicle file gives it: for messages only
   double side = 1.0;        // +1 left, -1 right
   double lateral = 0.0;     // body y of the corner origin, times side (> 0)
   double forward = 0.0;     // body x of the corner origin

@@ -59,9 +59,8 @@ VehicleData read_vehicle_data(const TomlFields& f, const toml::table& root, cons
   // anti-dive.) Blamed on the rear left's wheel centre, the rear axle's
   // place.
   if (rear && !length_in_range(from_centres)) {
-    const GeometryFile& rl = car.corner(CornerId::rl).file;
-    f.fail(rl.point_line[index_of(PointId::wheel_centre)],
-           rl.hardpoints_prefix + "hardpoints.wheel_centre",
+    const SourceMap& rl = car.corner(CornerId::rl).source;
+    f.fail(rl.line_of(PointId::wheel_centre), rl.key_of(PointId::wheel_centre),
            "the wheel centres put the axles " + format_fixed(from_centres, 3) +
                " mm apart (front.hardpoints.wheel_centre to this): the wheelbase must lie within "
                "10..100000 mm (as a typed vehicle.wheelbase must)");

@@ -14,7 +14,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    const kingpin::host::GeometryFile g = kingpin::host::parse_geometry(text, "fuzz.toml");
+    const kingpin::host::LoadedCorner g = kingpin::host::parse_geometry(text, "fuzz.toml");
     (void)kingpin::host::build_linkage(g);
   } catch (const kingpin::host::InputError&) {
   }

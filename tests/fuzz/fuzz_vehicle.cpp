@@ -70,12 +70,12 @@ void check_axle(const Car& car, Axle axle) {
   for (Side s : {Side::left, Side::right}) {
     const CornerId id = kingpin::host::corner_of(axle, s);
     const CornerModel& m = car.corner(id);
-    const auto& g = m.file.corner;
+    const auto& g = m.design.geometry;
     require(m.side == (s == Side::left ? 1.0 : -1.0));
     require(s == Side::right || !m.mirrored);
     require(std::isfinite(m.lateral) && m.lateral > 0.0 && std::isfinite(m.forward));
     require(std::fabs(m.ground_offset) <= 1.0);
-    require(m.file.has_rack_table == a.steered);
+    require(m.design.steered == a.steered);
     require(g.has_track && g.track == a.track);
     require(kingpin::host::length_in_range(g.wheel_radius));
     // The corner frame's origin is the design contact patch, rounded.

@@ -153,16 +153,16 @@ namespace {
 
 using kingpin::host::to_fixed;
 
-bool build(const kingpin::host::GeometryFile& g, bool steered, kingpin::tables::CornerTables& out) {
+bool build(const kingpin::host::LoadedCorner& g, bool steered, kingpin::tables::CornerTables& out) {
   kingpin::tables::Domain d = {};
-  d.travel_min = to_fixed(g.table_travel.min);
-  d.travel_max = to_fixed(g.table_travel.max);
+  d.travel_min = to_fixed(g.design.table_travel.min);
+  d.travel_max = to_fixed(g.design.table_travel.max);
   if (steered) {
-    d.rack_min = to_fixed(g.table_rack.min);
-    d.rack_max = to_fixed(g.table_rack.max);
+    d.rack_min = to_fixed(g.design.table_rack.min);
+    d.rack_max = to_fixed(g.design.table_rack.max);
   }
   d.steered = steered;
-  const kingpin::module::ConfigureResult r = kingpin::module::configure(to_fixed(g.corner), d, out);
+  const kingpin::module::ConfigureResult r = kingpin::module::configure(to_fixed(g.design.geometry), d, out);
   return r.status == kingpin::module::ConfigureStatus::ok;
 }
 
@@ -175,19 +175,19 @@ bool g_ok = false;
 const FsSetup& fs_setup() {
   if (!g_built) {
     g_built = true;
-    const kingpin::host::GeometryFile front = kingpin::host::load_geometry(fixed_helpers::example_path("fs_front.toml"));
-    const kingpin::host::GeometryFile rear = kingpin::host::load_geometry(fixed_helpers::example_path("fs_rear.toml"));
-    g_ok = front.table_travel.present && front.table_rack.present && front.has_rack_table &&
-           rear.table_travel.present && !rear.has_rack_table && build(front, true, g_setup.front) &&
+    const kingpin::host::LoadedCorner front = kingpin::host::load_geometry(fixed_helpers::example_path("fs_front.toml"));
+    const kingpin::host::LoadedCorner rear = kingpin::host::load_geometry(fixed_helpers::example_path("fs_rear.toml"));
+    g_ok = front.design.table_travel.present && front.design.table_rack.present && front.design.steered &&
+           rear.design.table_travel.present && !rear.design.steered && build(front, true, g_setup.front) &&
            build(rear, false, g_setup.rear);
     g_setup.front_linkage = kingpin::host::build_linkage(front);
     g_setup.rear_linkage = kingpin::host::build_linkage(rear);
-    g_setup.travel_min = front.table_travel.min;
-    g_setup.travel_max = front.table_travel.max;
-    g_setup.rack_min = front.table_rack.min;
-    g_setup.rack_max = front.table_rack.max;
-    g_setup.rear_travel_min = rear.table_travel.min;
-    g_setup.rear_travel_max = rear.table_travel.max;
+    g_setup.travel_min = front.design.table_travel.min;
+    g_setup.travel_max = front.design.table_travel.max;
+    g_setup.rack_min = front.design.table_rack.min;
+    g_setup.rack_max = front.design.table_rack.max;
+    g_setup.rear_travel_min = rear.design.table_travel.min;
+    g_setup.rear_travel_max = rear.design.table_travel.max;
     g_setup.geometry_id = kingpin::module::tables_id(g_setup.rear, kingpin::module::tables_id(g_setup.front));
   }
   if (!g_ok) FAIL("fs_front.toml / fs_rear.toml did not configure");

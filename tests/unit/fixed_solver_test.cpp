@@ -51,7 +51,7 @@ Corner corner_of(const CornerGeometry<double>& g) {
 }
 
 CornerGeometry<double> example(const char* name) {
-  return kingpin::host::load_geometry(fixed_helpers::example_path(name)).corner;
+  return kingpin::host::load_geometry(fixed_helpers::example_path(name)).design.geometry;
 }
 
 // The answer of one engine (or the oracle) at one target, in double.

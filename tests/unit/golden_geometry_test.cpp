@@ -43,24 +43,24 @@ void check_same_domain(const kingpin::tables::Domain& file, const kingpin::table
   CHECK(file.steered == built_in.steered);
 }
 
-kingpin::host::GeometryFile default_file() {
+kingpin::host::LoadedCorner default_file() {
   return kingpin::host::load_geometry(std::string(KINGPIN_SOURCE_DIR "/") + default_corner::kPath);
 }
 
 }  // namespace
 
 TEST(GoldenGeometry, IsTheDefaultExampleInFixedPoint) {
-  check_same_corner(kingpin::host::to_fixed(default_file().corner), default_corner::geometry());
+  check_same_corner(kingpin::host::to_fixed(default_file().design.geometry), default_corner::geometry());
 }
 
 TEST(GoldenGeometry, HasTheDefaultExamplesTableDomain) {
-  check_same_domain(kingpin::host::table_domain(default_file()), default_corner::domain());
+  check_same_domain(kingpin::host::table_domain(default_file().design), default_corner::domain());
 }
 
 // The benchmark's second corner is its file too.
 TEST(GoldenGeometry, TheBenchmarksHardCornerIsItsFile) {
-  const kingpin::host::GeometryFile f =
+  const kingpin::host::LoadedCorner f =
       kingpin::host::load_geometry(std::string(KINGPIN_SOURCE_DIR "/") + lock25_corner::kPath);
-  check_same_corner(kingpin::host::to_fixed(f.corner), lock25_corner::geometry());
-  check_same_domain(kingpin::host::table_domain(f), lock25_corner::domain());
+  check_same_corner(kingpin::host::to_fixed(f.design.geometry), lock25_corner::geometry());
+  check_same_domain(kingpin::host::table_domain(f.design), lock25_corner::domain());
 }

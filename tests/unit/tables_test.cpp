@@ -64,7 +64,7 @@ Linkage<double> double_linkage(const CornerGeometry<double>& g) {
 }
 
 CornerGeometry<double> fs_rear() {
-  return kingpin::host::load_geometry(fixed_helpers::example_path("fs_rear.toml")).corner;
+  return kingpin::host::load_geometry(fixed_helpers::example_path("fs_rear.toml")).design.geometry;
 }
 
 tables::Domain front_domain() {
@@ -647,7 +647,7 @@ const char* const kTestSet[] = {
     "tests/geometries/road_lock25.toml", "tests/geometries/high_caster.toml",
     "tests/geometries/short_tie_rod.toml", "tests/geometries/long_travel.toml"};
 
-kingpin::host::GeometryFile test_geometry(const char* name) {
+kingpin::host::LoadedCorner test_geometry(const char* name) {
   return kingpin::host::load_geometry(std::string(KINGPIN_SOURCE_DIR) + "/" + name);
 }
 
@@ -658,8 +658,8 @@ const tables::CornerTables& test_tables(int n, tables::BuildResult* result = nul
   static bool built[sizeof kTestSet / sizeof kTestSet[0]] = {};
   const size_t i = static_cast<size_t>(n);
   if (!built[i]) {
-    const kingpin::host::GeometryFile f = test_geometry(kTestSet[n]);
-    r[i] = tables::build_tables(fixed_linkage(f.corner), kingpin::host::table_domain(f), t[i]);
+    const kingpin::host::LoadedCorner f = test_geometry(kTestSet[n]);
+    r[i] = tables::build_tables(fixed_linkage(f.design.geometry), kingpin::host::table_domain(f.design), t[i]);
     built[i] = true;
   }
   if (result != nullptr) *result = r[i];
@@ -684,7 +684,7 @@ TEST(Tables, TestSetHoldsTheBudgetOverItsWholeDomain) {
     tables::BuildResult r = {};
     const tables::CornerTables& t = test_tables(n, &r);
     LONGS_EQUAL(static_cast<int>(tables::BuildStatus::ok), static_cast<int>(r.status));
-    const Worsts w = check_dense(t, test_geometry(kTestSet[n]).corner, per_cell);
+    const Worsts w = check_dense(t, test_geometry(kTestSet[n]).design.geometry, per_cell);
     char buf[120];
     snprintf(buf, sizeof buf, "%s: %.0f%% of the budget: ", kTestSet[n], 100.0 * budget_share(w));
     UT_PRINT((buf + w.text()).c_str());
@@ -700,7 +700,7 @@ TEST(Tables, BuildCheckFindsTheWorstError) {
   for (int n = 0; n < static_cast<int>(sizeof kTestSet / sizeof kTestSet[0]); ++n) {
     tables::BuildResult r = {};
     const tables::CornerTables& t = test_tables(n, &r);
-    const Worsts w = check_dense(t, test_geometry(kTestSet[n]).corner, fixed_helpers::kSanitized ? 2 : 8);
+    const Worsts w = check_dense(t, test_geometry(kTestSet[n]).design.geometry, fixed_helpers::kSanitized ? 2 : 8);
     const double core = share_of(r.accuracy), dense = budget_share(w);
     char buf[160];
     snprintf(buf, sizeof buf, "%s: build check %.1f%%, dense %.1f%% of the budget (%d points)",
@@ -721,10 +721,10 @@ TEST(Tables, BuildCheckFindsTheWorstError) {
 // The short steering arm folds at rack -26.2 mm: a domain to -24 mm misses,
 // one to -23 mm still holds.
 TEST(Tables, DomainNearTheFoldIsOverBudget) {
-  const kingpin::host::GeometryFile f = test_geometry("tests/geometries/road_short_arm.toml");
-  const Linkage<Fixed> k = fixed_linkage(f.corner);
+  const kingpin::host::LoadedCorner f = test_geometry("tests/geometries/road_short_arm.toml");
+  const Linkage<Fixed> k = fixed_linkage(f.design.geometry);
   static tables::CornerTables t{};
-  tables::Domain d = kingpin::host::table_domain(f);
+  tables::Domain d = kingpin::host::table_domain(f.design);
   d.rack_min = to_fixed(-24.0);
   const tables::BuildResult r = tables::build_tables(k, d, t);
   LONGS_EQUAL(static_cast<int>(tables::BuildStatus::over_budget), static_cast<int>(r.status));
@@ -736,7 +736,7 @@ TEST(Tables, DomainNearTheFoldIsOverBudget) {
   CHECK(at_rack < -22.0);  // in the last cell before the fold
   CHECK(t.budget_use_permille > 1000);
   // The exact solver there, independently of the build.
-  Exact exact(f.corner);
+  Exact exact(f.design.geometry);
   double v[tables::kQuantities];
   exact.values(at_travel, at_rack, v);
   const tables::Estimate e = tables::estimate(t, to_fixed(at_travel), to_fixed(at_rack));

@@ -24,7 +24,7 @@ using vehicle_cars::at;
 namespace {
 
 axle_oracle::Wheel wheel_of(const kingpin::host::CornerModel& m) {
-  return {m.file.corner, m.side, m.lateral, m.forward, m.ground_offset};
+  return {m.design.geometry, m.side, m.lateral, m.forward, m.ground_offset};
 }
 
 VehicleRecord solved(const Car& car, const VehicleInputs& in) {

@@ -51,8 +51,8 @@ TEST(VehicleMirror, RightIsTheMirroredLeft) {
     const kingpin::host::CornerModel& r = car.axle(a).side[1];
     CHECK(r.mirrored);
     CHECK(!l.mirrored);
-    const kingpin::Hardpoints<double>& lp = l.file.corner.points;
-    const kingpin::Hardpoints<double>& rp = r.file.corner.points;
+    const kingpin::Hardpoints<double>& lp = l.design.geometry.points;
+    const kingpin::Hardpoints<double>& rp = r.design.geometry.points;
     for (int i = 0; i < kingpin::kHardpointCount; ++i)
       CHECK(std::memcmp(&lp.point[i], &rp.point[i], sizeof(kingpin::Vec3<double>)) == 0);
     CHECK(l.lateral == r.lateral && l.forward == r.forward);

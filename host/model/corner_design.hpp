@@ -1,0 +1,84 @@
+// One corner's design, apart from any file it may have come from: what the
+// solvers, the tables, the module and the car are built from. A design can
+// be made by a parser, an optimiser or a view alike; where its numbers were
+// written is model/source_map.hpp's, and only messages need it.
+//
+// Templated on the number type like the core's CornerGeometry, so exact
+// derivatives (a dual or autodiff scalar) can flow through it; cast<U>()
+// converts it, as Pinocchio's ModelTpl::cast does.
+#pragma once
+
+#include "kinematics/corner_geometry.hpp"
+#include "kinematics/vec3.hpp"
+#include "tables/corner_tables.hpp"
+
+namespace kingpin::host {
+
+// An optional [min, max] interval in mm.
+template <typename T>
+struct IntervalTpl {
+  bool present = false;
+  T min = T(0);
+  T max = T(0);
+};
+using Interval = IntervalTpl<double>;
+
+template <typename T>
+struct CornerDesignTpl {
+  // All zero but the rack axis, +X until a [rack] table says otherwise.
+  CornerGeometry<T> geometry{{}, {}, T(0), T(0), {T(1), T(0), T(0)}, false, T(0), false,
+                             Body::lower_arm};
+  T static_camber_deg = T(0);
+  bool steered = false;  // a rack moves the tie-rod inner ([rack] given)
+  // The rack direction as given (re-framed), before normalising: what a
+  // written-back file says.
+  Vec3<T> rack_axis_given = {T(1), T(0), T(0)};
+  IntervalTpl<T> table_travel;  // the real-time tables' domain, where given
+  IntervalTpl<T> table_rack;
+  // What the corner's RideHeight Travel signal measures.
+  tables::TravelInput sensor = tables::TravelInput::wheel_travel;
+
+  // The same design in number type U, each number converted by
+  // static_cast<U>.
+  template <typename U>
+  CornerDesignTpl<U> cast() const;
+};
+using CornerDesign = CornerDesignTpl<double>;
+
+namespace design_cast {
+
+template <typename U, typename T>
+Vec3<U> cast_vec(const Vec3<T>& v) {
+  return {static_cast<U>(v.x), static_cast<U>(v.y), static_cast<U>(v.z)};
+}
+
+template <typename U, typename T>
+IntervalTpl<U> cast_interval(const IntervalTpl<T>& i) {
+  return {i.present, static_cast<U>(i.min), static_cast<U>(i.max)};
+}
+
+}  // namespace design_cast
+
+template <typename T>
+template <typename U>
+CornerDesignTpl<U> CornerDesignTpl<T>::cast() const {
+  CornerDesignTpl<U> d;
+  for (int i = 0; i < kPointCount; ++i) d.geometry.points.point[i] = design_cast::cast_vec<U>(geometry.points.point[i]);
+  d.geometry.spin_axis = design_cast::cast_vec<U>(geometry.spin_axis);
+  d.geometry.wheel_radius = static_cast<U>(geometry.wheel_radius);
+  d.geometry.static_toe_deg = static_cast<U>(geometry.static_toe_deg);
+  d.geometry.rack_axis = design_cast::cast_vec<U>(geometry.rack_axis);
+  d.geometry.has_track = geometry.has_track;
+  d.geometry.track = static_cast<U>(geometry.track);
+  d.geometry.has_damper = geometry.has_damper;
+  d.geometry.damper_carrier = geometry.damper_carrier;
+  d.static_camber_deg = static_cast<U>(static_camber_deg);
+  d.steered = steered;
+  d.rack_axis_given = design_cast::cast_vec<U>(rack_axis_given);
+  d.table_travel = design_cast::cast_interval<U>(table_travel);
+  d.table_rack = design_cast::cast_interval<U>(table_rack);
+  d.sensor = sensor;
+  return d;
+}
+
+}  // namespace kingpin::host
