@@ -118,8 +118,8 @@ const kingpin::host::ModuleTables& tables(unsigned configuration) {
     const host::Car c = host::load_car(KINGPIN_SOURCE_DIR "/examples/fs_car.toml");
     host::CornerGeometries g = host::module_geometries(c);
     if (damper) {
-      g.front.sensor = kingpin::tables::TravelInput::damper;
-      g.rear->sensor = kingpin::tables::TravelInput::damper;
+      g.front.design.sensor = kingpin::tables::TravelInput::damper;
+      g.rear->design.sensor = kingpin::tables::TravelInput::damper;
     }
     host::ModuleTables t = host::build_module_tables(g);
     host::attach_vehicle(t, c);
