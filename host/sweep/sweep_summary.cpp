@@ -22,12 +22,14 @@ constexpr Column kQuantities[] = {
 };
 
 // Rows at design - h, design, design + h along one input.
-std::vector<SweepRecord> around_design(Engine engine, const GeometryFile& file, bool rack) {
+std::vector<SweepRecord> around_design(Engine engine, const CornerDesign& design,
+                                       const Linkage<double>& exact, const SourceMap& source,
+                                       bool rack) {
   SweepRequest q;
   q.steps = 2;
   (rack ? q.rack : q.travel) = {true, -kGradientStep, kGradientStep};
   std::vector<SweepRecord> rows;
-  run_sweep(engine, file, q, [&rows](const SweepRecord& r) { rows.push_back(r); });
+  run_sweep(engine, design, exact, source, q, [&rows](const SweepRecord& r) { rows.push_back(r); });
   return rows;
 }
 
@@ -41,8 +43,8 @@ int front_view_turn(const Hardpoints<double>& h, const SweepRecord& r) {
   using detail::Cut;
   const Vec3<double> ubj = point(r, Column::ubj_x, Column::ubj_y, Column::ubj_z);
   const Vec3<double> lbj = point(r, Column::lbj_x, Column::lbj_y, Column::lbj_z);
-  const auto upper = detail::plane_cut(h.upper_front, h.upper_rear, ubj, Cut::z, 0.0);
-  const auto lower = detail::plane_cut(h.lower_front, h.lower_rear, lbj, Cut::z, 0.0);
+  const auto upper = detail::plane_cut(h.at(PointId::upper_front), h.at(PointId::upper_rear), ubj, Cut::z, 0.0);
+  const auto lower = detail::plane_cut(h.at(PointId::lower_front), h.at(PointId::lower_rear), lbj, Cut::z, 0.0);
   const double det = upper.na * lower.nb - lower.na * upper.nb;
   return det > 0 ? 1 : det < 0 ? -1 : 0;
 }
@@ -58,10 +60,11 @@ std::string number(const std::optional<double>& v, int decimals) {
 
 }  // namespace
 
-DesignPoint design_point(Engine engine, const GeometryFile& file, const SweepRequest& q) {
+DesignPoint design_point(Engine engine, const CornerDesign& design, const Linkage<double>& exact,
+                         const SourceMap& source, const SweepRequest& q) {
   DesignPoint p;
-  const Hardpoints<double>& h = file.corner.points;
-  const std::vector<SweepRecord> t = around_design(engine, file, /*rack=*/false);
+  const Hardpoints<double>& h = design.geometry.points;
+  const std::vector<SweepRecord> t = around_design(engine, design, exact, source, /*rack=*/false);
   p.value = t[1];
   p.ic_at_infinity = !p.value[Column::fvic_x] && front_view_turn(h, p.value) != 0;
   const auto turns = [&](const std::vector<SweepRecord>& three) {
@@ -73,7 +76,7 @@ DesignPoint design_point(Engine engine, const GeometryFile& file, const SweepReq
     p.ic_at_infinity = p.ic_at_infinity || turns(t);
   }
   if (swept(q.rack)) {
-    const std::vector<SweepRecord> r = around_design(engine, file, /*rack=*/true);
+    const std::vector<SweepRecord> r = around_design(engine, design, exact, source, /*rack=*/true);
     p.has_rack = true;
     p.per_mm_rack.values() = central_difference(r[0].values(), r[2].values());
     p.ic_at_infinity = p.ic_at_infinity || turns(r);

@@ -65,7 +65,7 @@ Linkage<double> double_linkage(const CornerGeometry<double>& g) {
 }
 
 CornerGeometry<double> fs_rear() {
-  return kingpin::host::load_geometry(fixed_helpers::example_path("fs_rear.toml")).corner;
+  return kingpin::host::load_geometry(fixed_helpers::example_path("fs_rear.toml")).design.geometry;
 }
 
 tables::Domain front_domain() {
@@ -531,7 +531,7 @@ TEST(Tables, DomainBeyondTheQ16RangeIsBadDomain) {
 // design, and the build must say so and name a node where it happens.
 TEST(Tables, ValueBeyondTheQ16RangeIsOutOfRange) {
   CornerGeometry<double> g = geometries::fs_front();
-  g.points.upper_ball_joint = {-35, 115.05, -10};
+  g.points.at(kingpin::PointId::upper_ball_joint) = {-35, 115.05, -10};
   const Linkage<double> kd = double_linkage(g);
   const Linkage<Fixed> k = fixed_linkage(g);
   static tables::CornerTables t{};
@@ -648,7 +648,7 @@ const char* const kTestSet[] = {
     "tests/geometries/road_lock25.toml", "tests/geometries/high_caster.toml",
     "tests/geometries/short_tie_rod.toml", "tests/geometries/long_travel.toml"};
 
-kingpin::host::GeometryFile test_geometry(const char* name) {
+kingpin::host::LoadedCorner test_geometry(const char* name) {
   return kingpin::host::load_geometry(std::string(KINGPIN_SOURCE_DIR) + "/" + name);
 }
 
@@ -659,8 +659,8 @@ const tables::CornerTables& test_tables(int n, tables::BuildResult* result = nul
   static bool built[sizeof kTestSet / sizeof kTestSet[0]] = {};
   const size_t i = static_cast<size_t>(n);
   if (!built[i]) {
-    const kingpin::host::GeometryFile f = test_geometry(kTestSet[n]);
-    r[i] = tables::build_tables(fixed_linkage(f.corner), kingpin::host::table_domain(f), t[i]);
+    const kingpin::host::LoadedCorner f = test_geometry(kTestSet[n]);
+    r[i] = tables::build_tables(fixed_linkage(f.design.geometry), kingpin::host::table_domain(f.design), t[i]);
     built[i] = true;
   }
   if (result != nullptr) *result = r[i];
@@ -685,7 +685,7 @@ TEST(Tables, TestSetHoldsTheBudgetOverItsWholeDomain) {
     tables::BuildResult r = {};
     const tables::CornerTables& t = test_tables(n, &r);
     LONGS_EQUAL(static_cast<int>(tables::BuildStatus::ok), static_cast<int>(r.status));
-    const Worsts w = check_dense(t, test_geometry(kTestSet[n]).corner, per_cell);
+    const Worsts w = check_dense(t, test_geometry(kTestSet[n]).design.geometry, per_cell);
     char buf[120];
     snprintf(buf, sizeof buf, "%s: %.0f%% of the budget: ", kTestSet[n], 100.0 * budget_share(w));
     UT_PRINT((buf + w.text()).c_str());
@@ -701,7 +701,7 @@ TEST(Tables, BuildCheckFindsTheWorstError) {
   for (int n = 0; n < static_cast<int>(sizeof kTestSet / sizeof kTestSet[0]); ++n) {
     tables::BuildResult r = {};
     const tables::CornerTables& t = test_tables(n, &r);
-    const Worsts w = check_dense(t, test_geometry(kTestSet[n]).corner, fixed_helpers::kSanitized ? 2 : 8);
+    const Worsts w = check_dense(t, test_geometry(kTestSet[n]).design.geometry, fixed_helpers::kSanitized ? 2 : 8);
     const double core = share_of(r.accuracy), dense = budget_share(w);
     char buf[160];
     snprintf(buf, sizeof buf, "%s: build check %.1f%%, dense %.1f%% of the budget (%d points)",
@@ -722,10 +722,10 @@ TEST(Tables, BuildCheckFindsTheWorstError) {
 // The short steering arm folds at rack -26.2 mm: a domain to -24 mm misses,
 // one to -23 mm still holds.
 TEST(Tables, DomainNearTheFoldIsOverBudget) {
-  const kingpin::host::GeometryFile f = test_geometry("tests/geometries/road_short_arm.toml");
-  const Linkage<Fixed> k = fixed_linkage(f.corner);
+  const kingpin::host::LoadedCorner f = test_geometry("tests/geometries/road_short_arm.toml");
+  const Linkage<Fixed> k = fixed_linkage(f.design.geometry);
   static tables::CornerTables t{};
-  tables::Domain d = kingpin::host::table_domain(f);
+  tables::Domain d = kingpin::host::table_domain(f.design);
   d.rack_min = to_fixed(-24.0);
   const tables::BuildResult r = tables::build_tables(k, d, t);
   LONGS_EQUAL(static_cast<int>(tables::BuildStatus::over_budget), static_cast<int>(r.status));
@@ -738,7 +738,7 @@ TEST(Tables, DomainNearTheFoldIsOverBudget) {
   CHECK(at_rack < -22.0);  // in the last cell before the fold
   CHECK(t.budget_use_permille > 1000);
   // The exact solver there, independently of the build.
-  Exact exact(f.corner);
+  Exact exact(f.design.geometry);
   double v[tables::kQuantities];
   exact.values(at_travel, at_rack, v);
   const tables::Estimate e = tables::estimate(t, to_fixed(at_travel), to_fixed(at_rack));
@@ -843,7 +843,7 @@ TEST(Tables, DamperThatIsNotMonotonicIsRefusedWhereItTurns) {
     CHECK(kingpin::march(k0, down, {0.0, 0.0}, {-0.5, 0.0}).status == kingpin::SolveStatus::ok);
     const kingpin::Vec3<double> path = kingpin::damper_arm_point(k0, up) - kingpin::damper_arm_point(k0, down);
     const kingpin::Vec3<double> across = kingpin::cross(path, kingpin::Vec3<double>{0.0, 0.0, 1.0});
-    g.damper.chassis = g.damper.arm_point + (300.0 / sqrt(kingpin::norm2(across))) * across;
+    g.points.at(kingpin::PointId::damper_chassis) = g.points.at(kingpin::PointId::damper_arm_point) + (300.0 / sqrt(kingpin::norm2(across))) * across;
   }
   const Linkage<double> kd = double_linkage(g);
   CHECK(damper_change(kd, -40.0, 0.0) > 0.0);  // longer at both ends: not monotonic
