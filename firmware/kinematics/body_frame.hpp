@@ -54,10 +54,10 @@ constexpr BodyBasis<T> body_basis(const BodyCoefficients<T>& c, const Vec3<T>& u
 // Coefficients of `offset` in the basis above. Returns false when u and v
 // are (nearly) parallel: sin^2 of their angle <= min_sin2.
 template <typename T>
-constexpr bool body_coefficients(const Vec3<T>& u, const Vec3<T>& v,
-                                 const Vec3<T>& offset, const T& min_sin2,
-                                 BodyCoefficients<T>& out,
-                                 BodyScale scale = BodyScale::unit) {
+inline bool body_coefficients(const Vec3<T>& u, const Vec3<T>& v,
+                              const Vec3<T>& offset, const T& min_sin2,
+                              BodyCoefficients<T>& out,
+                              BodyScale scale = BodyScale::unit) {
   const T one = Math<T>::from_int(1);
   const T length_u = Math<T>::sqrt(norm2(u));
   const T length_v = Math<T>::sqrt(norm2(v));

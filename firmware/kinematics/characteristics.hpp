@@ -84,14 +84,14 @@ constexpr Vec3<T> damper_arm_point(const Linkage<T>& k, const Pose<T>& p) {
 
 // The damper's length at pose p (chassis mount to arm point), mm.
 template <typename T>
-constexpr T damper_length(const Linkage<T>& k, const Pose<T>& p) {
+inline T damper_length(const Linkage<T>& k, const Pose<T>& p) {
   return Math<T>::sqrt(norm2(damper_arm_point(k, p) - k.geometry.damper.chassis));
 }
 
 // The damper length's change along a pose rate (pose_rates.hpp): the arm
 // point moves rigidly with its wishbone, whose pivots are fixed.
 template <typename T>
-constexpr T damper_rate(const Linkage<T>& k, const Pose<T>& p, const Pose<T>& rate) {
+inline T damper_rate(const Linkage<T>& k, const Pose<T>& p, const Pose<T>& rate) {
   const T zero = Math<T>::from_int(0);
   const CornerGeometry<T>& g = k.geometry;
   const bool upper = g.damper.arm == DamperArm::upper;
@@ -109,8 +109,8 @@ constexpr T damper_rate(const Linkage<T>& k, const Pose<T>& p, const Pose<T>& ra
 namespace detail {
 
 template <typename T>
-constexpr ArmAngles<T> arm_angles(const Vec3<T>& front, const Vec3<T>& rear,
-                                  const Vec3<T>& joint) {
+inline ArmAngles<T> arm_angles(const Vec3<T>& front, const Vec3<T>& rear,
+                               const Vec3<T>& joint) {
   const Vec3<T> axis = front - rear;
   const Vec3<T> foot = rear + (dot(joint - rear, axis) / norm2(axis)) * axis;
   const Vec3<T> arm = joint - foot;
@@ -136,7 +136,7 @@ enum class Cut : unsigned char { z, x };
 // length, so intersect() forms nothing beyond the square of a length (the
 // raw normal, a product of two lengths, took fixed point past its range).
 template <typename T>
-constexpr Vec3<T> unit_normal(const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& p2) {
+inline Vec3<T> unit_normal(const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& p2) {
   const T one = Math<T>::from_int(1);
   const Vec3<T> a = p1 - p0;
   const Vec3<T> b = p2 - p0;
@@ -145,8 +145,8 @@ constexpr Vec3<T> unit_normal(const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T
 }
 
 template <typename T>
-constexpr PlaneLine<T> plane_cut(const Vec3<T>& p0, const Vec3<T>& p1,
-                                 const Vec3<T>& p2, Cut cut, const T& value) {
+inline PlaneLine<T> plane_cut(const Vec3<T>& p0, const Vec3<T>& p1,
+                              const Vec3<T>& p2, Cut cut, const T& value) {
   const Vec3<T> n = unit_normal(p0, p1, p2);
   const T d = dot(n, p0);
   if (cut == Cut::z) return {n.x, n.y, d - n.z * value};
@@ -154,7 +154,7 @@ constexpr PlaneLine<T> plane_cut(const Vec3<T>& p0, const Vec3<T>& p1,
 }
 
 template <typename T>
-constexpr Optional2<T> intersect(const PlaneLine<T>& l1, const PlaneLine<T>& l2) {
+inline Optional2<T> intersect(const PlaneLine<T>& l1, const PlaneLine<T>& l2) {
   const T zero = Math<T>::from_int(0);
   const T det = l1.na * l2.nb - l2.na * l1.nb;
   const T scale = Math<T>::sqrt((l1.na * l1.na + l1.nb * l1.nb) *
@@ -177,7 +177,7 @@ constexpr Optional2<T> line_direction(const PlaneLine<T>& l) {
 // The rise over a horizontal run `run` of a line of direction (dx, dy);
 // absent when the line is vertical.
 template <typename T>
-constexpr Optional2<T> height_along(const T& dx, const T& dy, const T& run) {
+inline Optional2<T> height_along(const T& dx, const T& dy, const T& run) {
   const T zero = Math<T>::from_int(0);
   if (!(Math<T>::abs(dx) > Math<T>::parallel_sine() * Math<T>::sqrt(dx * dx + dy * dy)))
     return {false, zero, zero};
@@ -185,14 +185,14 @@ constexpr Optional2<T> height_along(const T& dx, const T& dy, const T& run) {
 }
 
 template <typename T>
-constexpr T distance_error(const Vec3<T>& d, const T& length) {
+inline T distance_error(const Vec3<T>& d, const T& length) {
   return Math<T>::abs(Math<T>::sqrt(norm2(d)) - length);
 }
 
 // d(damper length)/d(travel) from the pose's rate dx/dtravel = J^-1 e8.
 template <typename T>
-constexpr Optional2<T> motion_ratio(const Linkage<T>& k, const Pose<T>& p,
-                                    const T& rack) {
+inline Optional2<T> motion_ratio(const Linkage<T>& k, const Pose<T>& p,
+                                 const T& rack) {
   const T zero = Math<T>::from_int(0);
   Pose<T> rate = {};
   if (!pose_rates(k, p, rack, rate)) return {false, zero, zero};
@@ -202,7 +202,7 @@ constexpr Optional2<T> motion_ratio(const Linkage<T>& k, const Pose<T>& p,
 }  // namespace detail
 
 template <typename T>
-constexpr Alignment<T> alignment(const Linkage<T>& k, const Pose<T>& p) {
+inline Alignment<T> alignment(const Linkage<T>& k, const Pose<T>& p) {
   const T zero = Math<T>::from_int(0);
   const CornerGeometry<T>& g = k.geometry;
   Alignment<T> a = {};
@@ -228,8 +228,8 @@ constexpr Alignment<T> alignment(const Linkage<T>& k, const Pose<T>& p) {
 // own; the whole car passes an alignment on its tilted ground
 // (vehicle/ground_alignment.hpp).
 template <typename T>
-constexpr Characteristics<T> characteristics_at(const Linkage<T>& k, const Pose<T>& p,
-                                                const Target<T>& t, const Alignment<T>& a) {
+inline Characteristics<T> characteristics_at(const Linkage<T>& k, const Pose<T>& p,
+                                             const Target<T>& t, const Alignment<T>& a) {
   const T zero = Math<T>::from_int(0);
   const CornerGeometry<T>& g = k.geometry;
   const Hardpoints<T>& h = g.points;
@@ -292,9 +292,9 @@ constexpr Characteristics<T> characteristics_at(const Linkage<T>& k, const Pose<
 }
 
 template <typename T>
-constexpr Characteristics<T> characteristics(const Linkage<T>& k,
-                                             const Pose<T>& p,
-                                             const Target<T>& t) {
+inline Characteristics<T> characteristics(const Linkage<T>& k,
+                                          const Pose<T>& p,
+                                          const Target<T>& t) {
   return characteristics_at(k, p, t, alignment(k, p));
 }
 

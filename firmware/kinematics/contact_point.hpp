@@ -15,8 +15,8 @@ namespace kingpin {
 
 // `spin` is the unit spin axis; valid while the wheel is not lying flat.
 template <typename T>
-constexpr Vec3<T> contact_point(const Vec3<T>& wheel_centre,
-                                const Vec3<T>& spin, const T& radius) {
+inline Vec3<T> contact_point(const Vec3<T>& wheel_centre,
+                             const Vec3<T>& spin, const T& radius) {
   const T one = Math<T>::from_int(1);
   const T sy = spin.y;
   const T scale = radius / Math<T>::sqrt(one - sy * sy);
@@ -26,8 +26,8 @@ constexpr Vec3<T> contact_point(const Vec3<T>& wheel_centre,
 
 // The wheel's lowest point along the unit `up` (the ground's normal).
 template <typename T>
-constexpr Vec3<T> contact_point_along(const Vec3<T>& wheel_centre, const Vec3<T>& spin,
-                                      const T& radius, const Vec3<T>& up) {
+inline Vec3<T> contact_point_along(const Vec3<T>& wheel_centre, const Vec3<T>& spin,
+                                   const T& radius, const Vec3<T>& up) {
   const T one = Math<T>::from_int(1);
   const T c = dot(up, spin);
   const T scale = radius / Math<T>::sqrt(one - c * c);

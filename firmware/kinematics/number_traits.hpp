@@ -20,6 +20,14 @@
 //   static T min_separation();            mm: points closer are coincident
 //
 // Everything is in millimetres and degrees.
+//
+// `constexpr` on a kinematics template means what it says for Fixed: it
+// can be evaluated at compile time (tests/unit/kinematics_constexpr_test.cpp
+// asserts it, the solver included), Math<Fixed> being constexpr but for
+// sqrt and the trigonometry. Not for double: the host's Math<double> is
+// not constexpr. A template that takes a square root or an angle on every
+// path, for every number type, is `inline` instead (the same code: GCC
+// treats a constexpr function as declared inline).
 #pragma once
 
 namespace kingpin {

@@ -36,8 +36,8 @@ constexpr bool wheel_rates(const Linkage<T>& k, const Pose<T>& p, const T& rack,
 //   dd = (ds_y s_x + s_y ds_x, 2 s_y ds_y, ds_y s_z + s_y ds_z) / q
 //        + (s_y ds_y / q^3) (s_y s_x, s_y^2 - 1, s_y s_z).
 template <typename T>
-constexpr bool contact_point_rate(const Linkage<T>& k, const Pose<T>& p, const T& rack,
-                                  Vec3<T>& rate) {
+inline bool contact_point_rate(const Linkage<T>& k, const Pose<T>& p, const T& rack,
+                               Vec3<T>& rate) {
   Vec3<T> d_wc = {};
   Vec3<T> ds = {};
   if (!wheel_rates(k, p, rack, d_wc, ds)) return false;
