@@ -35,11 +35,6 @@ constexpr double kMaxTableSpanMm = 10000.0;
 // Integers beyond 2^53 are not all doubles: such a one is refused, not rounded.
 constexpr int64_t kMaxExactInteger = int64_t{1} << 53;
 
-std::string format_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 // Reads one file's tables, failing with "<path>:<line>: <key>: <problem>".
 // Keys are named relative to the tables read; `prefix` (e.g. "front.") is
@@ -152,8 +147,8 @@ class Reader {
     if (!(v[0] < v[1])) fail(line_of(n), key, "min must be less than max");
     for (const double e : v)
       if (std::fabs(e) > kMaxTableSpanMm)
-        fail(line_of(n), key, format_number(e) + " mm is beyond the tables' limit of +-" +
-                                  format_number(kMaxTableSpanMm) + " mm");
+        fail(line_of(n), key, format_g(e) + " mm is beyond the tables' limit of +-" +
+                                  format_g(kMaxTableSpanMm) + " mm");
     return {true, v[0], v[1]};
   }
 
@@ -424,7 +419,7 @@ std::string overflowed(const CornerGeometry<double>& g, const SourceMap& source,
       key = source.key_of(kPoints[i].id);
     }
   }
-  return "coordinates too large to compute with (" + format_number(largest) +
+  return "coordinates too large to compute with (" + format_g(largest) +
          " mm): the geometry checks overflow";
 }
 

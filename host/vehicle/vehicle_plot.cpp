@@ -9,6 +9,7 @@
 
 #include "common/column_ranges.hpp"
 #include "common/csv_number.hpp"
+#include "common/format_fixed.hpp"
 #include "model/column_label.hpp"
 
 namespace kingpin::host {
@@ -88,16 +89,10 @@ struct Input {
   const CarColumnInfo& info() const { return kCarColumns[static_cast<size_t>(column)]; }
 };
 
-std::string value_text(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.6g", v == 0.0 ? 0.0 : v);
-  return s;
-}
-
 // "steering-wheel angle -90 to 90 deg", "heave 10 mm" (a fixed one).
 std::string range_text(const Input& in) {
   const Range& r = *in.range;
-  return std::string(in.name) + " " + value_text(r.from) + (swept(r) ? " to " + value_text(r.to) : "") + " " +
+  return std::string(in.name) + " " + format_g(r.from) + (swept(r) ? " to " + format_g(r.to) : "") + " " +
          in.info().unit;
 }
 
