@@ -1,5 +1,7 @@
 #include "tables/build_tables.hpp"
 
+#include <cstddef>
+
 #include "kinematics/alignment_rate.hpp"
 #include "kinematics/characteristics.hpp"
 #include "kinematics/pose_rates.hpp"
@@ -470,10 +472,12 @@ BuildStatus solve_damper(CornerTables& t, Target<Fixed>& failed) {
   for (int i = 0; i < kDamperCoefficients; ++i) {
     int32_t* const column = &d.coefficients[0][i];
     int slot = 0;
-    if (to_table(end_slope(&column[kDamperCoefficients], kDamperCoefficients), column[0])) {
+    // Rows of the column, kDamperCoefficients apart (ptrdiff_t: a pointer offset).
+    constexpr std::ptrdiff_t kRow = kDamperCoefficients;
+    if (to_table(end_slope(&column[kRow], kDamperCoefficients), column[0])) {
       slot = kDamperRackCoefficients - 1;
-      if (to_table(end_slope(&column[(kDamperRackCoefficients - 2) * kDamperCoefficients], -kDamperCoefficients),
-                   column[(kDamperRackCoefficients - 1) * kDamperCoefficients]))
+      if (to_table(end_slope(&column[(kDamperRackCoefficients - 2) * kRow], -kDamperCoefficients),
+                   column[(kDamperRackCoefficients - 1) * kRow]))
         slot = spline_line(column, kDamperCoefficients, kDamperRackSolve);
     }
     if (slot >= 0) {
