@@ -2,11 +2,12 @@
 # kingpin bridge with damper potentiometers as the travel sensors (issue 12
 # part 3) on a real vcan: `kingpin sensors --damper` streams every corner's
 # exact damper length for the lap profile, canplayer plays it to a bridge
-# configured with [sensor] kind = "damper" geometries, and the valid
-# Alignment frames it sends (captured, decoded) carry, corner by corner
-# and in order, the values the module gives offline for the wheel-travel
-# stream of the same profile with the plain geometries (kingpin replay),
-# to one LSB of each signal.
+# configured with [sensor] kind = "damper" geometries, and its answers
+# (captured and decoded, each matched to the frame it answers) carry,
+# corner by corner and in order, the values the module gives offline for
+# the wheel-travel stream of the same profile with the plain geometries
+# (kingpin replay), to one LSB of each signal, Valid as the bus's timing
+# says.
 # Usage (inside run_in_vcan.sh): bridge_damper.sh KINGPIN SOURCE_DIR
 set -u
 kingpin=$1
@@ -35,33 +36,20 @@ start_capture "$work/dump.log"
 start_bridge "$work/bridge" --front "$work/front_damper.toml" --rear "$work/rear_damper.toml"
 canplayer -I "$work/damper.log"
 check "canplayer played the damper stream" test $? -eq 0
-sleep 0.3
+await_bridge_read "$(wc -l <"$work/damper.log")"  # and answered: its counters come after the answers' send
 stop_bridge INT
-wait_capture
+end_capture
 check "SIGINT stops the bridge with status 0" test "$bridge_status" -eq 0
 check "the capture lost nothing" test "$(grep -c DROPCOUNT "$work/dump.log")" -eq 0
+check "the bus carried the damper stream ($(count_inputs "$work/dump.log") frames)" \
+  test "$(count_inputs "$work/dump.log")" -eq "$(wc -l <"$work/damper.log")"
 pycheck check-e2e "bus" "$work/dump.log"
 "$kingpin" decode "$work/dump.log" -o "$work/decoded.csv" 2>/dev/null
 check "kingpin decode reads the capture" test -s "$work/decoded.csv"
 
-# Per corner, the valid Alignment values in order: the bridge's (decoded
-# frames) and replay's (its CSV).
-awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-         $c["message"] ~ /^Alignment_/ && $c["Valid"] == 1 {
-           print substr($c["message"], 11) "," $c["Camber"] "," $c["Toe"] "," $c["Caster"] }' \
-  "$work/decoded.csv" | sort -s -t, -k1,1 >"$work/bridge_values.csv"
-awk -F, 'NR > 1 && $9 == 1 { print $2 "," $3 "," $4 "," $5 }' "$work/expected.csv" |
-  sort -s -t, -k1,1 >"$work/expected_values.csv"
-check "as many valid answers as offline ($(wc -l <"$work/expected_values.csv"))" \
-  test "$(wc -l <"$work/bridge_values.csv")" -eq "$(wc -l <"$work/expected_values.csv")" \
-  -a "$(wc -l <"$work/expected_values.csv")" -gt 600
-if paste -d, "$work/bridge_values.csv" "$work/expected_values.csv" | awk -F, '{
-     if ($1 != $5) exit 1
-     for (c = 2; c <= 4; c++) { d = $c - $(c + 4); if (d < 0) d = -d; if (d > (c == 3 ? 0.0021 : 0.0011)) exit 1 }
-   }'; then
-  ok "the bridge's damper-driven alignment is the wheel-travel one to one LSB"
-else
-  bad "the bridge's damper-driven alignment is the wheel-travel one to one LSB" \
-    "$(paste -d, "$work/bridge_values.csv" "$work/expected_values.csv" | head -n 3)"
-fi
+# Per corner, the bridge's answers in order (each matched to its frame)
+# against replay's: the same values to one LSB; Valid as the bus's timing
+# says (canplayer held up can leave a front corner's rack over 30 ms old,
+# which offline, on the log's own time, never is).
+pycheck check-offline "damper" "$work/dump.log" "$work/expected.csv" --min-answers 600
 summary

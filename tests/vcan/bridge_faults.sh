@@ -27,7 +27,7 @@ sent_count() { sed -En 's/^kingpin sensors: ([0-9]+) frames sent.*/\1/p' "$1" | 
 # Everything is made before the bridge starts.
 "$py" "$frames" faults-log "$VCAN" "$work/faults.log" "$work/faults.json" --repeat 3
 "$py" "$frames" stream-log "$VCAN" "$work/stall.log" --sent "$work/sent_stall.csv" --cycles 150 \
-  --stall FL:40:110
+  --stall FL:40:110 --split "75:$work/stall_2.log"
 for s in a b c; do
   "$py" "$frames" stream-log "$VCAN" "$work/stream_$s.log" --sent "$work/sent_$s.csv" --cycles 40
 done
@@ -52,11 +52,18 @@ cansend "$VCAN" 120#R                      # remote: filtered
 cansend "$VCAN" 00000121#00                # extended: filtered
 cansend "$VCAN" 5A5#DEADBEEF               # unknown: filtered
 extra_rx=2 extra_rejected=2 extra_crc=1
-sleep 0.3
+error_frames=$((f_errors + 1))
+# What the bridge reads is counted as the script goes: each part ends once
+# the bridge has read and answered all of it and every sensor has timed out
+# (quiesce), not after a sleep, so that the next part's frames start new
+# alive-counter sequences and the ModuleStatus counters are complete,
+# however busy the machine is.
+k_frames=0 k_used=0 k_rejected=0 k_crc=0 k_lost=0 stall2_frames=0 stream_frames=0
+sent_rx() { echo $((f_rx + extra_rx + k_frames + stall2_frames + stream_frames)); }
+quiesce "$(sent_rx)" "the bridge went quiet after the bad traffic"
+sensors_from=$quiet_at
 
 # --- kingpin sensors' own faults, once it exists ---------------------------------
-k_frames=0 k_used=0 k_rejected=0 k_crc=0 k_lost=0
-sensors_from=$(now)
 if has_command sensors; then
   if "$kingpin" sensors --iface "$VCAN" --profile bump --rate 100 --duration 0.5 --corrupt 3 --drop 2 \
     >"$work/sensors.out" 2>&1; then
@@ -67,39 +74,45 @@ if has_command sensors; then
   else
     bad "kingpin sensors --corrupt 3 --drop 2" "$(cat "$work/sensors.out")"
   fi
-  sleep 0.3
-  stall2_from=$(now)
+  quiesce "$(sent_rx)" "the bridge went quiet after kingpin sensors --corrupt"
+  stall2_from=$quiet_at
   if "$kingpin" sensors --iface "$VCAN" --profile lap --duration 1.3 --stall FL --stall-at 0.4 \
     >"$work/stall2.out" 2>&1; then
     ok "kingpin sensors --stall FL"
   else
     bad "kingpin sensors --stall FL" "$(cat "$work/stall2.out")"
   fi
-  stall2_to=$(now)
-  sleep 0.3
+  stall2_frames=$(sent_count "$work/stall2.out")
+  # Its silence lasts until the module has said so (FL among them).
+  quiesce "$(sent_rx)" "the bridge went quiet after kingpin sensors --stall"
+  stall2_to=$quiet_at
 else
   note "kingpin sensors is not there yet: its fault injection is not tested"
 fi
 
 # --- a stalled sensor, in real time -------------------------------------------------
+# In two parts, each in real time: FL stalls in the first (the others go
+# on), and the second begins once the module has reported FL silent, so
+# that its silence is one the module has seen, however late anything ran
+# here; FL comes back in the second, 350 ms in.
 stall_from=$(now)
 canplayer -I "$work/stall.log"
-check "canplayer played the stall in real time" test $? -eq 0
+check "canplayer played the stall's first part in real time" test $? -eq 0
+stream_frames=$(wc -l <"$work/stall.log")
+await_silent "$(sent_rx)" "the module reported FL's stall" FL
+canplayer -I "$work/stall_2.log"
+check "canplayer played the stall's second part in real time" test $? -eq 0
+stream_frames=$((stream_frames + $(wc -l <"$work/stall_2.log")))
+await_bridge_read "$(sent_rx)"  # and answered: its counters come after the answers' send
 stall_to=$(now)
-sleep 0.3
+quiesce "$(sent_rx)" "the bridge went quiet after the stall"
 
 # --- the interface down and up, then away and back, mid-stream -----------------------
-# (What the bridge reads is counted as the script goes, so that it can wait
-# for the bridge to have read everything before a step that would discard
-# what it had not: however busy the machine is.)
-error_frames=$((f_errors + 1))
-stream_frames=$(wc -l <"$work/stall.log")
-stall2_frames=0
-[ -n "${stall2_from:-}" ] && stall2_frames=$(sent_count "$work/stall2.out")
-sent_rx() { echo $((f_rx + extra_rx + k_frames + stall2_frames + stream_frames)); }
+# (Before a step that would discard what the bridge has not read yet, it
+# has read everything.)
 canplayer -t -g 0 -I "$work/stream_a.log"
 stream_frames=$((stream_frames + $(wc -l <"$work/stream_a.log")))
-await_bridge_read "$(sent_rx)"
+quiesce "$(sent_rx)" "the bridge went quiet before the interface went down"
 down_at=$(now)
 ip link set "$VCAN" down
 sleep 0.2
@@ -117,6 +130,7 @@ check "canplayer sent after the interface came back up" test $? -eq 0
 stream_frames=$((stream_frames + $(wc -l <"$work/stream_b.log")))
 await_bridge_read "$(sent_rx)"  # and answered: its counters come after the answers' send
 b_to=$(now)
+quiesce "$(sent_rx)" "the bridge went quiet before the interface went away"
 check "the bridge survived the interface going down" kill -0 "$bridge_pid"
 del_at=$(now)
 ip link del "$VCAN"
@@ -137,6 +151,7 @@ check "canplayer sent on the re-created interface" test $? -eq 0
 stream_frames=$((stream_frames + $(wc -l <"$work/stream_c.log")))
 await_bridge_read "$(sent_rx)"
 c_to=$(now)
+quiesce "$(sent_rx)" "the bridge went quiet at the end"
 
 stop_bridge TERM
 end_capture
@@ -180,17 +195,38 @@ check "received = used + rejected + dropped ($s_rx = $s_used + $s_rejected + $s_
   test "$s_rx" -eq $((s_used + s_rejected + s_dropped_kernel))
 check "the bridge received every frame for it ($s_rx of $want_rx), the kernel dropped none" \
   test "$s_rx" -eq "$want_rx" -a "$s_dropped_kernel" -eq 0
-check "used: every good frame ($s_used of $want_used)" test "$s_used" -eq "$want_used"
-check "rejected: every bad frame ($s_rejected of $want_rejected)" test "$s_rejected" -eq "$want_rejected"
+
+# What the module must have counted, from the bus's own record of the frames
+# (canframes.py expect-counts): exact, except where a sender was held up for
+# over 30 ms between two frames of a sensor, so that a timeout may have begun
+# a new alive-counter sequence (a repeat or a jump then counts as neither):
+# whether the bridge ticked meanwhile is the machine's business. The capture
+# lacks the error frames (candump without -e); they are rejected.
+model() { eval "$("$py" "$frames" expect-counts "$work/dump.log" --iface "$VCAN" "${quiet_args[@]}" "$@")"; }
+in_range() { [ "$2" -le "$1" ] && [ "$1" -le "$3" ]; }
+range() { if [ "$1" -eq "$2" ]; then echo "$1"; else echo "$1..$2"; fi; }
+model --before "$sensors_from"
+[ "$m_ambiguous_lo" -eq 0 ] || note "bad traffic: $m_ambiguous_lo frames after a sender was held up over 30 ms"
+# (Checks that the bus carried the faults meant, so that the counts below
+# are tested at all.)
+check "the bad traffic on the bus: $m_crc_lo CRC errors, $m_counter_hi repeated counters, $m_lost_hi frames lost" \
+  test "$m_crc_lo" -eq $((f_crc + extra_crc)) -a "$m_counter_hi" -eq "$f_counter" -a "$m_lost_hi" -eq "$f_lost"
 pycheck check-status "bad traffic" "$work/dump.log" --iface "$VCAN" --before "$sensors_from" \
-  --crc $((f_crc + extra_crc)) --counter "$f_counter" --dropped "$f_lost"
-# The module tells a lost frame from the alive counter's jump, unless the
-# gap it leaves (20 ms at 100 Hz) grows past the 30 ms timeout on the bus,
-# which resets the sequence: a paced sender held up by User-Mode Linux's
-# scheduler for 10 ms more does that. So the paced stream's jumps may count
-# as timeouts instead; its CRC errors always count.
-pycheck check-status "end" "$work/dump.log" --iface "$VCAN" --crc $((f_crc + extra_crc + k_crc)) \
-  --counter "$f_counter" --dropped "$((f_lost + (k_lost > 0))):$((f_lost + k_lost))"
+  --crc "$m_crc_lo:$m_crc_hi" --counter "$m_counter_lo:$m_counter_hi" --dropped "$m_lost_lo:$m_lost_hi"
+model
+[ "$m_ambiguous_lo" -eq 0 ] || note "in all: $m_ambiguous_lo frames after a sender was held up over 30 ms"
+check "all the traffic on the bus: $m_rx_lo frames, $m_crc_lo CRC errors, $m_counter_hi repeated counters, $m_lost_hi lost" \
+  test "$m_rx_lo" -eq "$inputs" -a "$m_crc_lo" -eq $((f_crc + extra_crc + k_crc)) \
+  -a "$m_counter_hi" -eq "$f_counter" -a "$m_lost_hi" -eq $((f_lost + k_lost))
+check "the frames used as made ($want_used within $(range "$m_used_lo" "$m_used_hi"))" \
+  in_range "$want_used" "$m_used_lo" "$m_used_hi"
+check "the frames rejected as made ($want_rejected within $(range $((m_rejected_lo + error_frames)) $((m_rejected_hi + error_frames))))" \
+  in_range "$want_rejected" $((m_rejected_lo + error_frames)) $((m_rejected_hi + error_frames))
+check "used: every good frame ($s_used of $(range "$m_used_lo" "$m_used_hi"))" in_range "$s_used" "$m_used_lo" "$m_used_hi"
+check "rejected: every bad frame ($s_rejected of $(range $((m_rejected_lo + error_frames)) $((m_rejected_hi + error_frames))))" \
+  in_range "$s_rejected" $((m_rejected_lo + error_frames)) $((m_rejected_hi + error_frames))
+pycheck check-status "end" "$work/dump.log" --iface "$VCAN" \
+  --crc "$m_crc_lo:$m_crc_hi" --counter "$m_counter_lo:$m_counter_hi" --dropped "$m_lost_lo:$m_lost_hi"
 
 # --- what it sent -------------------------------------------------------------------
 pycheck check-e2e "bus" "$work/dump.log" --iface "$VCAN" --segment "0:$down_at" \
@@ -199,7 +235,7 @@ pycheck check-stall "canplayer stall" "$work/dump.log" --iface "$VCAN" --corner 
   --after "$stall_from" --before "$stall_to"
 if [ -n "${stall2_from:-}" ]; then
   pycheck check-stall "kingpin sensors stall" "$work/dump.log" --iface "$VCAN" --corner FL \
-    --after "$stall2_from" --before "$stall2_to"
+    --after "$stall2_from" --before "$stall2_to" --to-end
 fi
 pycheck check-answered "after down/up" "$work/dump.log" --iface "$VCAN" --sent "$work/sent_b.csv" \
   --after "$b_from" --before "$b_to"

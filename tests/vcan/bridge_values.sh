@@ -67,11 +67,17 @@ done
 mapfile -t cansends < <("$py" "$frames" frame "${specs[@]}")
 canplayer -I "$work/rack.log" &
 rack_pid=$!
-sleep 0.2
+# Once the rack is on the bus (the values expected are for its 5.67 mm; a
+# rack that comes late would leave the first answers on none), however
+# long canplayer takes to start here. Whether it still streams at each
+# cansend is checked from the bus (RackStale where it was over 30 ms old).
+for _ in $(seq 1200); do grep -q " 130#" "$work/dump.log" && break; sleep 0.1; done
+check "the rack was on the bus before the ride heights" grep -q " 130#" "$work/dump.log"
 for f in "${cansends[@]}"; do cansend "$VCAN" "$f"; done
 wait "$rack_pid"
 check "canplayer streamed the rack" test $? -eq 0
-sleep 0.3  # every sensor times out: counters start afresh
+# (The grid's alive counters begin at 0 again: a jump, or a new sequence if
+# the sensors timed out meanwhile; either way every frame is used.)
 
 # --- canplayer: 40 points on the grid, then out of the domain, as fast as it goes
 "$py" "$frames" values-log "$VCAN" "$work/grid.log" "$work/sent_grid.csv" --points 40
@@ -82,7 +88,6 @@ canplayer -t -g 0 -I "$work/grid.log"
 check "canplayer -t sent the grid points" test $? -eq 0
 canplayer -t -g 0 -I "$work/clamp.log"
 check "canplayer -t sent the clamped points" test $? -eq 0
-sleep 0.3
 sent=(--sent "$work/sent_cansend.csv" --sent "$work/sent_grid.csv" --sent "$work/sent_clamp.csv")
 
 # --- kingpin sensors, once it exists: a series of grid values of ours
@@ -95,14 +100,12 @@ if has_command sensors; then
   else
     bad "kingpin sensors --iface --csv sent our series" "$(cat "$work/sensors.out")"
   fi
-  sleep 0.3
-  lap_from=$(date +%s.%N)
+  lap_from=$(date +%s.%N)  # (every frame of the series is on the bus once it has exited)
   if "$kingpin" sensors --iface "$VCAN" --profile lap --rate 50 --duration 0.1 >"$work/lap.out" 2>&1; then
     ok "kingpin sensors --iface --profile lap"
   else
     bad "kingpin sensors --iface --profile lap" "$(cat "$work/lap.out")"
   fi
-  sleep 0.3
   lap_to=$(date +%s.%N)
 else
   note "kingpin sensors is not there yet: its path is not tested"

@@ -106,8 +106,7 @@ def parse_line(line):
     if data.startswith("#"):  # CAN FD: not ours
         flags.add("fd")
         data = data[2:]
-    data = data.replace(".", "")
-    payload = [int(data[i:i + 2], 16) for i in range(0, len(data), 2)]
+    payload = list(bytes.fromhex(data.replace(".", "")))
     return ts, iface, can_id, flags, payload
 
 
@@ -342,7 +341,8 @@ def cmd_stream_log(a):
     """A steady stream: every `period_us` a rack frame and the four ride-height
     frames (a bump/steer sweep), `cycles` times; --stall CORNER:FROM:TO leaves
     that corner out of cycles FROM..TO-1; --skip CORNER:CYCLE drops one frame
-    (an alive-counter jump)."""
+    (an alive-counter jump); --split CYCLE:OUT2 writes the cycles from CYCLE
+    on to OUT2 instead (a second part, for a pause between the two)."""
     log = Log(a.iface)
     stall = None
     if a.stall:
@@ -354,7 +354,11 @@ def cmd_stream_log(a):
         skips.add((CORNERS.index(c), int(cyc)))
     gap = a.period_us // 5
     sent = []
+    split_cycle, split_out = (int(a.split.split(":", 1)[0]), a.split.split(":", 1)[1]) if a.split else (None, None)
+    split_line = None
     for i in range(a.cycles):
+        if i == split_cycle:
+            split_line = len(log.lines)
         rack = ((i * 37) % 3001 - 1500) / 100.0  # -15.00 .. 15.00
         log.sensor(RACK, raw_of(rack), dt_us=a.period_us - 4 * gap if i else 0)
         for k, corner in enumerate(CORNERS):
@@ -368,6 +372,11 @@ def cmd_stream_log(a):
                 continue
             log.sensor(RIDE_HEIGHT + k, raw_of(travel), dt_us=gap)
             sent.append((corner, raw_of(travel), raw_of(rack)))
+    if split_line is not None:
+        rest = log.lines[split_line:]
+        log.lines = log.lines[:split_line]
+        with open(split_out, "w") as f:
+            f.writelines(line + "\n" for line in rest)
     log.write(a.out)
     if a.sent:
         write_sent(a.sent, sent)
@@ -540,47 +549,100 @@ def cmd_check_decode(a):
           "; ".join(problems[:5]))
 
 
-def window(outs, after, before):
-    return [o for o in outs if (after is None or o["ts"] >= after) and (before is None or o["ts"] <= before)]
-
-
 FRESH_S = 0.030  # the module's freshness: 3 sensor cycles
+SILENT_REPEAT_S = 0.100  # a silent corner's reports: 10 Hz
+# The bridge's clock follows the bus: a frame is at its kernel receive
+# timestamp (the one candump shows), placed on the monotonic clock through an
+# offset it measures to a tenth of a millisecond, and it never ticks past a
+# frame still waiting in the socket (host/bridge/bus_clock.hpp). Comparisons
+# of the module's deadlines with the capture's timestamps allow this much.
+CLOCK_TOL_S = 0.001
+
+
+def sensor_ok(can_id, d):
+    """An OK sensor frame (as the module sees it, its alive counter aside):
+    8 bytes, a good CRC, a value and SensorStatus 0."""
+    return len(d) == 8 and d[7] == e2e_crc(can_id, d) and s16(d[0], d[1]) != NOT_AVAILABLE and d[2] == 0
 
 
 def bus_inputs(dump, after=None, before=None):
-    """Per corner, its ride-height frames on the bus in order, each as (ts,
-    age of the last rack frame then, None before any)."""
+    """Per corner, its ride-height frames on the bus in order (those within
+    [after, before]), each as (ts, age of the last OK rack frame then, None
+    before any)."""
     inputs = {c: [] for c in CORNERS}
     last_rack = None
     for ts, _i, can_id, flags, d in dump:
         if flags or len(d) != 8:
             continue
+        if can_id == RACK:
+            if sensor_ok(can_id, d):
+                last_rack = ts
+            continue
         if after is not None and ts < after or before is not None and ts > before:
             continue
-        if can_id == RACK:
-            last_rack = ts
-        elif RIDE_HEIGHT <= can_id < RIDE_HEIGHT + 4:
+        if RIDE_HEIGHT <= can_id < RIDE_HEIGHT + 4:
             inputs[CORNERS[can_id - RIDE_HEIGHT]].append((ts, None if last_rack is None else ts - last_rack))
     return inputs
 
 
 def expected_valid(corner, rack_age):
-    """1 or 0 as the bus's timing says; None on the 30 ms edge (within 1 ms)."""
-    if corner in ("RL", "RR") or rack_age is not None and rack_age <= FRESH_S - 0.001:
+    """1 or 0 as the bus's timing says; None on the 30 ms edge (within CLOCK_TOL_S)."""
+    if corner in ("RL", "RR") or rack_age is not None and rack_age <= FRESH_S - CLOCK_TOL_S:
         return 1
-    if rack_age is None or rack_age >= FRESH_S + 0.001:
+    if rack_age is None or rack_age >= FRESH_S + CLOCK_TOL_S:
         return 0
+    return None
+
+
+def corner_frames(outs, kind, corner):
+    """Indices into `outs` (capture order, which is the bridge's send order)
+    of a corner's frames of one kind."""
+    return [j for j, o in enumerate(outs) if o["kind"] == kind and o["corner"] == corner]
+
+
+def match_answers(name, corner, ins, outs, after=None, before=None):
+    """The answers to a corner's ride-height frames `ins` (bus_inputs, all OK
+    frames): the module answers each OK frame at once with an Alignment frame
+    with SensorFault = 0, and only those (a silent corner's reports and the
+    answers to fault frames have SensorFault = 1). Within a window the bridge
+    had answered everything before and answered everything in, the k-th such
+    frame answers the k-th input. A check that each input has exactly one
+    answer, sent after it; returns the answers' indices into `outs`, or None."""
+    ans = [j for j in corner_frames(outs, "alignment", corner) if not outs[j]["sensor_fault"] and
+           (after is None or outs[j]["ts"] >= after) and (before is None or outs[j]["ts"] <= before)]
+    early = [k for k, ((ts, _age), j) in enumerate(zip(ins, ans)) if outs[j]["ts"] < ts]
+    if len(ans) != len(ins):
+        detail = "%d answers to %d frames" % (len(ans), len(ins))
+    elif early:
+        detail = "answer %d at %.6f before its frame at %.6f" % (early[0], outs[ans[early[0]]]["ts"], ins[early[0]][0])
+    else:
+        detail = ""
+    good = check("%s: each of %s's %d frames answered once (SensorFault = 0), after it" % (name, corner, len(ins)),
+                 not detail, detail)
+    return ans if good else None
+
+
+def steering_of(outs, j):
+    """The SteeringAxis frame sent with Alignment frame outs[j] (the next of
+    its corner, with the same alive counter), or None."""
+    o = outs[j]
+    for k in range(j + 1, len(outs)):
+        p = outs[k]
+        if p["kind"] == "steering" and p["corner"] == o["corner"]:
+            return p if p["counter"] == o["counter"] else None
     return None
 
 
 def cmd_check_answered(a):
     """Every ride-height frame in SENT (those on the bus within [--after,
-    --before]) answered, in order, and valid, unless the bus itself says
-    otherwise: a front corner is RackStale when the last rack frame reached
-    the bus more than 30 ms before its ride-height frame (a sender held up);
-    within 1 ms of that either is right."""
+    --before]) answered, in order, after it, and valid, unless the bus itself
+    says otherwise: a front corner is RackStale when the last rack frame
+    reached the bus more than 30 ms before its ride-height frame (a sender
+    held up); within CLOCK_TOL_S of that either is right. The bridge must
+    have answered everything sent before --after by then, and everything
+    within by --before."""
     dump = read_dump(a.dump, a.iface)
-    outs = window(outputs(dump), a.after, a.before)
+    outs = outputs(dump)
     sent = {c: 0 for c in CORNERS}
     for path in a.sent:
         with open(path) as f:
@@ -588,15 +650,17 @@ def cmd_check_answered(a):
                 sent[row["corner"]] += 1
     inputs = bus_inputs(dump, a.after, a.before)
     for c in CORNERS:
-        ans = [o for o in outs if o["kind"] == "alignment" and o["corner"] == c and not o["sensor_fault"]]
         ins = inputs[c]
-        if not check("%s: every %s frame answered (%d)" % (a.name, c, sent[c]),
-                     len(ins) == sent[c] and len(ans) == sent[c],
-                     "%d on the bus, %d answers, %d sent" % (len(ins), len(ans), sent[c])):
+        if not check("%s: every %s frame on the bus (%d)" % (a.name, c, sent[c]), len(ins) == sent[c],
+                     "%d on the bus, %d sent" % (len(ins), sent[c])):
+            continue
+        ans = match_answers(a.name, c, ins, outs, a.after, a.before)
+        if ans is None:
             continue
         wrong = []
         stale = 0
-        for (ts, age), o in zip(ins, ans):
+        for (ts, age), j in zip(ins, ans):
+            o = outs[j]
             want = expected_valid(c, age)
             if want is None:
                 continue
@@ -609,67 +673,244 @@ def cmd_check_answered(a):
 
 
 def cmd_check_stall(a):
-    """A sensor that stops: from its timeout on, its corner's frames are
-    Valid = 0, SensorFault = 1 at 10 Hz until it is back; the other corners
-    stay valid; ModuleStatus says Degraded and counts the timeout."""
+    """A sensor that stops: its frames before and after the silence each
+    answered once (matched in order), and between those answers, in the
+    bridge's send order, its corner's reports: at least one, all Valid = 0,
+    SensorFault = 1; the first not before the 30 ms timeout and the j-th not
+    before 30 + 100 j ms after the last frame (the module's schedule runs on
+    the bus's timestamps; a busy machine only makes reports later), so no
+    more than fit in the silence; the other corners' answers meanwhile as
+    valid as the bus allows; ModuleStatus Degraded meanwhile and counting
+    the timeout; the corner valid again with its first frame back. The
+    window [--after, --before] must begin after the bridge answered what
+    came before and end after it answered what came within."""
     dump = read_dump(a.dump, a.iface)
-    k = CORNERS.index(a.corner)
-    rh = [ts for ts, _i, can_id, flags, d in dump if not flags and can_id == RIDE_HEIGHT + k and
-          (a.after is None or ts >= a.after) and (a.before is None or ts <= a.before)]
-    if not check("%s: %s frames before the stall" % (a.name, a.corner), rh, "none"):
-        return
-    # The longest silence in the window; it may last to the window's end.
-    gaps = [(rh[i + 1] - rh[i], rh[i], rh[i + 1], True) for i in range(len(rh) - 1)]
-    if a.before is not None:
-        gaps.append((a.before - rh[-1], rh[-1], a.before, False))
-    gap, last, back, comes_back = max(gaps)
-    check("%s: %s stalled %.2f s" % (a.name, a.corner, gap), gap >= a.min_stall, "longest gap %.3f s" % gap)
     outs = outputs(dump)
-    during = [o for o in outs if last < o["ts"] < back]
-    mine = [o for o in during if o["kind"] == "alignment" and o["corner"] == a.corner]
-    mine_st = [o for o in during if o["kind"] == "steering" and o["corner"] == a.corner]
-    # The answer to the last frame before the silence is not a report of it.
-    if mine and not mine[0]["sensor_fault"] and mine[0]["ts"] - last < 0.02:
-        mine, mine_st = mine[1:], mine_st[1:]
-    if not check("%s: %s reports while silent" % (a.name, a.corner), len(mine) >= 2, "%d frames" % len(mine)):
+    inputs = bus_inputs(dump, a.after, a.before)
+    ins = inputs[a.corner]
+    k = CORNERS.index(a.corner)
+    frames = [d for ts, _i, can_id, flags, d in dump if not flags and can_id == RIDE_HEIGHT + k and
+              (a.after is None or ts >= a.after) and (a.before is None or ts <= a.before)]
+    if not check("%s: %s frames before the stall, all OK" % (a.name, a.corner),
+                 ins and all(sensor_ok(RIDE_HEIGHT + k, d) for d in frames),
+                 "%d frames, %d OK" % (len(frames), sum(sensor_ok(RIDE_HEIGHT + k, d) for d in frames))):
         return
-    check("%s: all of them Valid = 0, SensorFault = 1 (%d)" % (a.name, len(mine)),
-          all(not o["valid"] and o["sensor_fault"] for o in mine) and all(not o["valid"] for o in mine_st),
-          repr([o for o in mine if o["valid"] or not o["sensor_fault"]][:2]))
-    # What the schedule promises on any machine: nothing early, never more
-    # than one frame per 100 ms. How late a frame comes is the machine's
-    # load (the exact 10 Hz is held by the module's tests with a manual
-    # clock); the figures are shown for information.
-    first = mine[0]["ts"] - last
-    check("%s: the first not before the 30 ms timeout (%.0f ms after the last frame)" % (a.name, first * 1e3),
-          first >= FRESH_S - 0.001, "%.1f ms" % (first * 1e3))
-    iv = [mine[j + 1]["ts"] - mine[j]["ts"] for j in range(len(mine) - 1)]
-    early = [j for j, o in enumerate(mine) if o["ts"] - mine[0]["ts"] < 0.1 * j - 0.001]
-    check("%s: then on a 100 ms schedule, none early (intervals %s ms)" %
-          (a.name, " ".join("%.0f" % (x * 1e3) for x in iv)), not early,
-          "frames %s before their slot" % early)
-    most = int((back - mine[0]["ts"]) / 0.1 + 0.01) + 1
-    check("%s: %d of them for a %.2f s silence, at most one per 100 ms (%d)" % (a.name, len(mine), gap, most),
-          len(mine) <= most, "%d frames" % len(mine))
-    others = [o for o in during if o["kind"] == "alignment" and o["corner"] != a.corner and not o["sensor_fault"]]
-    # (RackStale only where the rack's frames left a gap over 30 ms on the bus)
-    racks = [ts for ts, _i, can_id, flags, d in dump if not flags and can_id == RACK and last <= ts <= back]
-    rack_gap = max([y - x for x, y in zip(racks, racks[1:])] or [0.0])
-    invalid = [o for o in others if not o["valid"] and not (o["rack_stale"] and rack_gap > FRESH_S - 0.001)]
-    check("%s: the other corners stay valid (%d answers)" % (a.name, len(others)),
-          len(others) > 0 and not invalid, repr(invalid[:2]))
-    status = [o for o in during if o["kind"] == "status" and o["ts"] > mine[0]["ts"]]
-    check("%s: ModuleStatus says Degraded meanwhile" % a.name, status and all(o["state"] == 2 for o in status),
-          repr(status[:2]))
+    # The silence: the longest gap between two frames, or with --to-end the
+    # one from the last frame to the window's end.
+    if a.to_end:
+        i_last = len(ins) - 1
+        gap, last, back = a.before - ins[-1][0], ins[-1][0], a.before
+    else:
+        if not check("%s: %s frames after the stall" % (a.name, a.corner), len(ins) >= 2, "%d frames" % len(ins)):
+            return
+        i_last = max(range(len(ins) - 1), key=lambda i: ins[i + 1][0] - ins[i][0])
+        last, back = ins[i_last][0], ins[i_last + 1][0]
+        gap = back - last
+    check("%s: %s silent %.3f s on the bus" % (a.name, a.corner, gap), gap >= a.min_stall,
+          "longest gap %.3f s, expected %.3f s" % (gap, a.min_stall))
+    ans = match_answers(a.name, a.corner, ins, outs, a.after, a.before)
+    if ans is None:
+        return
+    mine_all = corner_frames(outs, "alignment", a.corner)
+    lo = mine_all.index(ans[i_last])  # the answer to the last frame before the silence
+    hi = mine_all.index(ans[i_last + 1]) if not a.to_end else len(mine_all)
+    reports = [j for j in mine_all[lo + 1:hi] if a.before is None or outs[j]["ts"] <= a.before]
+    if not check("%s: %s reported its silence (%d reports between the answers)" % (a.name, a.corner, len(reports)),
+                 len(reports) >= 1, "no report"):
+        return
+    steer = [steering_of(outs, j) for j in reports]
+    wrong = [outs[j] for j, s in zip(reports, steer) if outs[j]["valid"] or not outs[j]["sensor_fault"] or
+             s is None or s["valid"]]
+    check("%s: all of them Valid = 0, SensorFault = 1, their SteeringAxis Valid = 0" % a.name, not wrong,
+          repr(wrong[:2]))
+    # Report j is due no earlier than the timeout plus j periods after the
+    # last frame, on the bridge's clock, which is never ahead of the bus.
+    after_last = [outs[j]["ts"] - last for j in reports]
+    ahead = [(n, t) for n, t in enumerate(after_last) if t < FRESH_S + SILENT_REPEAT_S * n - CLOCK_TOL_S]
+    shown = " ".join("%.0f" % (t * 1e3) for t in after_last[:8]) + (" ..." if len(after_last) > 8 else "")
+    check("%s: the first not before the 30 ms timeout, the next each at most one per 100 ms "
+          "(at %s ms after the last frame)" % (a.name, shown),
+          not ahead, "; ".join("report %d at %.1f ms, due no earlier than %.0f ms" %
+                               (n, t * 1e3, (FRESH_S + SILENT_REPEAT_S * n) * 1e3) for n, t in ahead[:3]))
+    # While silent the module's clock is before the first frame back (or the
+    # window's end): the reports that fit between the timeout and then.
+    most = int((gap - FRESH_S + CLOCK_TOL_S) / SILENT_REPEAT_S) + 1
+    check("%s: %d reports for a %.3f s silence, no more than %d" % (a.name, len(reports), gap, most),
+          len(reports) <= most, "%d reports" % len(reports))
+    # The other corners: their frames during the silence answered as the bus
+    # allows (a front corner RackStale only where the rack was over 30 ms old).
+    invalid, answered = [], 0
+    for c in CORNERS:
+        if c == a.corner:
+            continue
+        theirs = match_answers(a.name, c, inputs[c], outs, a.after, a.before)
+        if theirs is None:
+            continue
+        for (ts, age), j in zip(inputs[c], theirs):
+            if not last < ts < back:
+                continue
+            answered += 1
+            want = expected_valid(c, age)
+            if want is not None and outs[j]["valid"] != want:
+                invalid.append("%s at %.6f: Valid %d, rack %.1f ms old on the bus" %
+                               (c, ts, outs[j]["valid"], -1 if age is None else age * 1e3))
+    check("%s: the other corners answered as valid as the bus allows (%d answers)" % (a.name, answered),
+          answered > 0 and not invalid, "; ".join(invalid[:3]) or "none")
+    # ModuleStatus: those the bridge sent after the first report and before
+    # the answer to the frame back (what it sent after that frame came) were
+    # made while the corner was silent. One is due within 100 ms of the
+    # first report, so there is one once a second report came.
+    end = ans[i_last + 1] if not a.to_end else len(outs)
+    status = [o for o in outs[reports[0]:end] if o["kind"] == "status" and (a.before is None or o["ts"] <= a.before)]
+    check("%s: ModuleStatus says Degraded meanwhile (%d frames)" % (a.name, len(status)),
+          (status or len(reports) < 2) and all(o["state"] == 2 for o in status), repr(status[:2]) or "none")
     before = [o for o in outs if o["kind"] == "status" and o["ts"] < last]
     if before and status:
         check("%s: ModuleStatus counts the timeout" % a.name,
-              status[-1]["timeouts"] >= before[-1]["timeouts"] + 1,
+              status[-1]["timeouts"] >= min(before[-1]["timeouts"] + 1, 255),
               "%d then %d" % (before[-1]["timeouts"], status[-1]["timeouts"]))
-    after = [o for o in outs if o["kind"] == "alignment" and o["corner"] == a.corner and o["ts"] > back]
-    if comes_back:
-        check("%s: %s valid again once it is back" % (a.name, a.corner), after and after[0]["valid"] == 1,
-              repr(after[:1]))
+    if not a.to_end:
+        first = outs[ans[i_last + 1]]
+        want = expected_valid(a.corner, ins[i_last + 1][1])
+        check("%s: %s valid again with its first frame back" % (a.name, a.corner),
+              want is None or first["valid"] == want, "Valid %d, expected %d" % (first["valid"], want or 0))
+
+
+def model_counts(dump, before=None, quiet=()):
+    """What the module's counters must be after the sensor frames on the bus
+    up to `before` (those through the bridge's filters, error frames aside:
+    candump does not keep them), as {name: [lo, hi]}: rx, used, rejected,
+    crc, counter (repeated alive counters), lost (from counter jumps), and
+    ambiguous (frames whose verdict the bus's timing leaves open).
+
+    The module's verdicts follow docs/core.md: wrong DLC, bad CRC, a
+    repeated alive counter, the not-available value or status 255 are
+    rejected; a counter jump counts the frames lost. But a sensor heard and
+    then silent for over 30 ms times out once the module ticks, and its next
+    frame starts a new counter sequence (neither repeated nor a jump): when a
+    sender was held up that long, whether the bridge ticked meanwhile is the
+    machine's business, so both verdicts count. Silences of at most 30 ms
+    (less CLOCK_TOL_S) on the bus never time out: the bridge's clock never
+    passes a frame still in its socket. `quiet`: times by which every sensor
+    is known to have timed out (lib.sh's quiesce: every corner reported
+    silent after the bridge had read everything; the rack too when its last
+    frame came no later than a corner's)."""
+    n = {k: [0, 0] for k in ("rx", "used", "rejected", "crc", "counter", "lost", "ambiguous")}
+    # Per sensor: the last alive counter checked (the same in every case),
+    # and the possible states {(counter sequence begun, heard): [earliest,
+    # latest] last accepted frame}.
+    sensors = {}
+    quiet = sorted(quiet)
+    q = 0
+
+    def add(key, lo, hi=None):
+        n[key][0] += lo
+        n[key][1] += lo if hi is None else hi
+
+    def time_out(states, certain):
+        out = {}
+        for (begun, heard), seen in states.items():
+            for timed_out in ((True,) if certain else (False, True)) if heard else (False,):
+                key = (begun and not timed_out, heard and not timed_out)
+                merge(out, key, seen)
+        return out
+
+    def merge(states, key, seen):
+        old = states.get(key)
+        states[key] = list(seen) if old is None else [min(old[0], seen[0]), max(old[1], seen[1])]
+
+    for ts, _i, can_id, flags, d in dump:
+        if before is not None and ts > before:
+            break
+        while q < len(quiet) and ts > quiet[q]:
+            # A quiet point: every corner reported silent, so each timed out;
+            # the rack at the same tick when it was last heard no later.
+            corner_seen = [min(s[0] for s in st["states"].values())
+                           for i, st in sensors.items() if i != RACK and st["states"]]
+            for i, st in sensors.items():
+                rack_proven = all(s[1] <= max(corner_seen or [float("-inf")]) for s in st["states"].values())
+                st["states"] = time_out(st["states"], i != RACK or rack_proven)
+            q += 1
+        if not passes_bridge_filter(can_id, flags) or "err" in flags:
+            continue
+        add("rx", 1)
+        if len(d) != 8 or d[7] != e2e_crc(can_id, d):
+            add("rejected", 1)
+            if len(d) == 8:
+                add("crc", 1)
+            continue
+        st = sensors.setdefault(can_id, {"last": None, "states": {(False, False): [float("-inf")] * 2}})
+        counter = d[6] & 0x0F
+        not_available = s16(d[0], d[1]) == NOT_AVAILABLE or d[2] == 255
+        verdicts = set()  # (used, repeated, lost)
+        states = {}
+        for (begun, heard), seen in st["states"].items():
+            # Silent for longer than 30 ms since (at the earliest) its last
+            # accepted frame: it may have timed out.
+            may = heard and ts - seen[0] > FRESH_S - CLOCK_TOL_S
+            for timed_out in (False, True) if may else (False,):
+                b = begun and not timed_out
+                delta = (counter - st["last"]) & 0x0F if b else 1
+                repeated = delta == 0
+                used = not repeated and not not_available
+                verdicts.add((used, repeated, delta - 1 if not repeated else 0))
+                merge(states, (True, (heard and not timed_out) or used), [ts, ts] if used else seen)
+        st["last"] = counter
+        st["states"] = states
+        for key, pick in (("used", lambda v: int(v[0])), ("rejected", lambda v: int(not v[0])),
+                          ("counter", lambda v: int(v[1])), ("lost", lambda v: v[2])):
+            vals = [pick(v) for v in verdicts]
+            add(key, min(vals), max(vals))
+        add("ambiguous", int(len(verdicts) > 1))
+    return n
+
+
+def cmd_expect_counts(a):
+    """model_counts as shell assignments: m_rx, m_used_lo, m_used_hi, ..."""
+    n = model_counts(read_dump(a.dump, a.iface), a.before, a.quiet or [])
+    for key, (lo, hi) in n.items():
+        print("m_%s_lo=%d m_%s_hi=%d" % (key, lo, key, hi))
+
+
+def cmd_check_offline(a):
+    """The bridge's answers (Alignment frames with SensorFault = 0, per
+    corner in order, each matched to its frame) against kingpin replay's
+    rows for the same stream offline (those with sensor_fault 0): as many,
+    the values to one LSB (camber, toe, caster), and Valid as the bus's timing
+    says (offline every rack frame is on time; live a held-up sender can
+    leave a front corner's rack over 30 ms old)."""
+    dump = read_dump(a.dump, a.iface)
+    outs = outputs(dump)
+    inputs = bus_inputs(dump)
+    offline = {c: [] for c in CORNERS}
+    with open(a.expected) as f:
+        for row in csv.DictReader(f):
+            if row["sensor_fault"] == "0":
+                offline[row["corner"]].append(row)
+    total = 0
+    for c in CORNERS:
+        ans = match_answers(a.name, c, inputs[c], outs)
+        if ans is None:
+            continue
+        if not check("%s: %s as many answers as offline (%d)" % (a.name, c, len(offline[c])),
+                     len(ans) == len(offline[c]) and len(ans) > 0, "%d live, %d offline" % (len(ans), len(offline[c]))):
+            continue
+        total += len(ans)
+        problems, stale = [], 0
+        for (ts, age), j, row in zip(inputs[c], ans, offline[c]):
+            o = outs[j]
+            want = expected_valid(c, age)
+            stale += want == 0
+            if want is not None and o["valid"] != want:
+                problems.append("%.6f: Valid %d, rack %.1f ms old on the bus" %
+                                (ts, o["valid"], -1 if age is None else age * 1e3))
+            for sig, col in (("camber", "camber_deg"), ("toe", "toe_deg"), ("caster", "caster_deg")):
+                if abs(o[sig] - float(row[col])) > RES[sig] + 1e-4:
+                    problems.append("%.6f: %s %.4f, offline %s" % (ts, sig, o[sig], row[col]))
+        check("%s: %s alignment as offline to one LSB%s" %
+              (a.name, c, " (%d with the rack stale on the bus)" % stale if stale else ""),
+              not problems, "; ".join(problems[:3]))
+    check("%s: answers compared (%d)" % (a.name, total), total >= a.min_answers, "%d" % total)
 
 
 def cmd_check_status(a):
@@ -684,7 +925,7 @@ def cmd_check_status(a):
             continue
         lo, _, hi = want.partition(":")
         lo, hi = int(lo), int(hi or lo)
-        check("%s: ModuleStatus %s = %s" % (a.name, key, want if lo == hi else "%d..%d" % (lo, hi)),
+        check("%s: ModuleStatus %s = %s" % (a.name, key, lo if lo == hi else "%d..%d" % (lo, hi)),
               min(lo, 255) <= last[key] <= min(hi, 255), "got %d" % last[key])
 
 
@@ -821,6 +1062,7 @@ def main():
     s.add_argument("--period-us", type=int, default=10000)
     s.add_argument("--stall")
     s.add_argument("--skip", action="append")
+    s.add_argument("--split", help="CYCLE:OUT2")
     s.set_defaults(fn=cmd_stream_log)
     s = sub.add_parser("faults-log")
     s.add_argument("iface")
@@ -853,7 +1095,21 @@ def main():
     s.add_argument("--before", type=float)
     s.add_argument("--iface")
     s.add_argument("--min-stall", type=float, default=0.3, help="s of silence that make it a stall")
+    s.add_argument("--to-end", action="store_true", help="silent from its stall to --before (not back)")
     s.set_defaults(fn=cmd_check_stall)
+    s = sub.add_parser("expect-counts")
+    s.add_argument("dump")
+    s.add_argument("--iface")
+    s.add_argument("--before", type=float)
+    s.add_argument("--quiet", type=float, action="append", help="a time every sensor had timed out by")
+    s.set_defaults(fn=cmd_expect_counts)
+    s = sub.add_parser("check-offline")
+    s.add_argument("name")
+    s.add_argument("dump")
+    s.add_argument("expected", help="kingpin replay's CSV of the same stream")
+    s.add_argument("--iface")
+    s.add_argument("--min-answers", type=int, default=1)
+    s.set_defaults(fn=cmd_check_offline)
     s = sub.add_parser("check-status")
     s.add_argument("name")
     s.add_argument("dump")

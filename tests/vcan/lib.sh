@@ -71,7 +71,7 @@ await_marker() {
   local i
   for i in $(seq 1200); do
     cansend "$capture_iface" "$marker_id#$1" 2>/dev/null
-    grep -q " $marker_id#$1\$" "$capture_file" && return 0
+    grep -q " $capture_iface $marker_id#$1\$" "$capture_file" && return 0  # ours, not another test's
     sleep 0.1
   done
   bad "$2" "no marker $marker_id#$1 back from candump in 120 s"
@@ -118,6 +118,63 @@ await_bridge_read() {
   done
   bad "the bridge read the $1 frames sent to it" "it read $(bridge_read) in 10 minutes"
   return 1
+}
+
+# await_silent N NAME [CORNER...]: once the bridge has read the N frames
+# sent to it (await_bridge_read), until the capture holds, after that, a
+# report of silence (Alignment with Valid = 0, SensorFault = 1) from each
+# CORNER (default all four) and then a ModuleStatus: the module has timed
+# out each of those sensors, whatever this machine's speed (its clock
+# follows the bus, so no sleep would promise that). Up to 10 minutes; a
+# failed check NAME otherwise. Needs the capture to hold Alignment and
+# ModuleStatus frames.
+await_silent() {
+  local n=$1 name=$2 from size i
+  shift 2
+  await_bridge_read "$n" || return 1
+  size=$(stat -c %s "$capture_file")
+  from=$(date +%s.%N)
+  for i in $(seq 3000); do
+    silent_since "$from" "$size" "${*:-FL FR RL RR}" && return 0
+    sleep 0.2
+  done
+  bad "$name" "no report of silence from ${*:-FL FR RL RR} and a ModuleStatus after $from"
+  return 1
+}
+
+# quiesce N NAME: await_silent N NAME for every corner. Then everything sent
+# has been answered and counted, and every sensor has timed out (its next
+# frame begins a new alive-counter sequence; the rack's too when its last
+# frame came before a corner's). Sets quiet_at (the time then) and adds it
+# to quiet_args (canframes.py expect-counts --quiet).
+quiet_args=()
+quiesce() {
+  await_silent "$1" "$2" || return 1
+  quiet_at=$(date +%s.%N)
+  quiet_args+=(--quiet "$quiet_at")
+}
+
+# silent_since TIME OFFSET CORNERS: the capture, from byte OFFSET on, holds
+# after TIME a report of silence from each of CORNERS (e.g. "FL FR"), then
+# a ModuleStatus. (awk: a Python start takes seconds in the guest.)
+silent_since() {
+  tail -c +"$(($2 + 1))" "$capture_file" | awk -v from="$1" -v iface="$capture_iface" -v corners="$3" '
+    BEGIN {
+      split("FL FR RL RR", all, " ")
+      for (k = 1; k <= 4; k++) id_of[all[k]] = "22" (k - 1)
+      want = split(corners, c, " ")
+      for (k = 1; k <= want; k++) wanted[id_of[c[k]]] = 1
+    }
+    $2 != iface { next }
+    { ts = substr($1, 2, length($1) - 2) + 0; if (ts <= from) next
+      split($3, f, "#"); id = f[1]; data = f[2] }
+    (id in wanted) && length(data) == 16 {
+      flags = index("0123456789ABCDEF", substr(data, 13, 1)) - 1  # byte 6, high nibble
+      if (flags % 4 == 2 && !(id in seen)) { seen[id] = 1; n++ }  # SensorFault 1, Valid 0
+      next
+    }
+    id == "2F0" && n == want { found = 1; exit }
+    END { exit !found }'
 }
 
 # bridge_turns: the bridge's loop count now (SIGUSR1 makes it print its
