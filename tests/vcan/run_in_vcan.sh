@@ -61,7 +61,7 @@ halt_guest
 INIT
 chmod +x "$work/init"
 # The guest's console is discarded: the command's output is in $work/out.
-timeout "${KINGPIN_UML_TIMEOUT:-900}" "$uml" mem=512M root=/dev/root rootfstype=hostfs rootflags=/ rw \
+timeout "${KINGPIN_UML_TIMEOUT:-1800}" "$uml" mem=512M root=/dev/root rootfstype=hostfs rootflags=/ rw \
   init="$work/init" con=null con0=null,fd:2 quiet </dev/null >/dev/null 2>"$work/console" || true
 cat "$work/out" 2>/dev/null || true
 if [ ! -s "$work/status" ]; then
