@@ -328,25 +328,41 @@ void corner_slopes(int32_t (&c)[kRackCoefficients][kTravelCoefficients]) {
   }
 }
 
-// Pass 2: the node values and edge slopes into B-spline coefficients.
-bool solve_coefficients(CornerTables& t) {
+}  // namespace
+
+// Pass 2 (declared in the header for its tests).
+BuildStatus solve_coefficients(CornerTables& t, Target<Fixed>& failed) {
+  const bool steered = t.domain.steered;
+  // Slot `travel_slot` of row `rack_slot`, as the node it belongs to.
+  auto at = [&](int travel_slot, int rack_slot) {
+    failed = {node_travel(t, node_of(travel_slot, kTravelIntervals)),
+              steered ? node_rack(t, node_of(rack_slot, kRackIntervals)) : Fixed()};
+    return BuildStatus::out_of_range;
+  };
   for (int q = 0; q < kQuantities; ++q) {
     int32_t(&c)[kRackCoefficients][kTravelCoefficients] = t.coefficients[q];
-    if (!t.domain.steered) {  // one row, then every row alike
-      if (spline_line(c[1], 1, kTravelSolve) >= 0) return false;
+    if (!steered) {  // one row, then every row alike
+      const int slot = spline_line(c[1], 1, kTravelSolve);
+      if (slot >= 0) return at(slot, 1);
       for (int j = 0; j < kRackCoefficients; ++j)
         if (j != 1)
           for (int i = 0; i < kTravelCoefficients; ++i) c[j][i] = c[1][i];
       continue;
     }
     corner_slopes(c);
-    for (int j = 0; j < kRackCoefficients; ++j)
-      if (spline_line(c[j], 1, kTravelSolve) >= 0) return false;
-    for (int i = 0; i < kTravelCoefficients; ++i)
-      if (spline_line(&c[0][i], kTravelCoefficients, kRackSolve) >= 0) return false;
+    for (int j = 0; j < kRackCoefficients; ++j) {
+      const int slot = spline_line(c[j], 1, kTravelSolve);
+      if (slot >= 0) return at(slot, j);
+    }
+    for (int i = 0; i < kTravelCoefficients; ++i) {
+      const int slot = spline_line(&c[0][i], kTravelCoefficients, kRackSolve);
+      if (slot >= 0) return at(i, slot);
+    }
   }
-  return true;
+  return BuildStatus::ok;
 }
+
+namespace {
 
 // A fraction in [0, 1] as spline_point() takes it (Q30).
 uint32_t q30(Fixed f) { return static_cast<uint32_t>(f.raw() << (30 - Fixed::kFractionBits)); }
@@ -601,10 +617,7 @@ BuildResult build_tables(const Linkage<Fixed>& k, const Domain& d, CornerTables&
   NodeVisit nodes = {k, t, design_length};
   Visit visit_nodes = {&nodes, nullptr};
   result.status = walk(k, Grid{t, false}, visit_nodes, failed);
-  if (result.status == BuildStatus::ok && !solve_coefficients(t)) {
-    result.status = BuildStatus::out_of_range;
-    failed = {d.travel_min, d.steered ? d.rack_min : Fixed()};
-  }
+  if (result.status == BuildStatus::ok) result.status = solve_coefficients(t, failed);
   if (result.status == BuildStatus::ok && damper) result.status = solve_damper(t, failed);
   if (result.status == BuildStatus::ok) {
     CheckVisit check = {k, t, result.accuracy, design_length, Fixed()};

@@ -97,6 +97,13 @@ struct BuildResult {
 BuildResult build_tables(const Linkage<Fixed>& linkage, const Domain& domain,
                          CornerTables& out);
 
+// Pass 2 (in the header for its tests): pass 1's node values and edge
+// slopes (the layout NodeVisit in build_tables.cpp writes) into B-spline
+// coefficients, in place, for every quantity. Returns ok, or out_of_range
+// with `failed` at the node whose coefficient does not fit Q15.16 (a slot
+// beyond an end: that end's node).
+BuildStatus solve_coefficients(CornerTables& t, Target<Fixed>& failed);
+
 // Pass 3, for a damper input (in the header for its tests): the damper
 // table from the length changes pass 1 stored in t.damper.coefficients,
 // row r for rack node 2 (r - 1) (rows 1 and on; one row, rack 0, when not

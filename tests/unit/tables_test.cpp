@@ -954,3 +954,61 @@ TEST(Tables, DamperLinesWithoutACommonSpanAreRefusedAtTheLineThatLeavesIt) {
   DOUBLES_EQUAL(-60.0, to_double(failed.travel), 0.0);
   DOUBLES_EQUAL(-16.0, to_double(failed.rack), 0.0);
 }
+
+// --- the coefficients' pass (tables::solve_coefficients) on node values
+// --- made up so that where it fails is known in closed form
+
+namespace {
+
+// Tables over travel +-60 mm (and rack +-20 mm when steered) whose nodes
+// all hold 0 but one quantity's node (i0, j0), which holds `spike`; every
+// edge slope 0. The interpolating cubic B-spline's coefficients solve
+// (c[k-1] + 4 c[k] + c[k+1]) / 6 = y[k]: for a lone spike far from the
+// ends, c = spike x 6 / (4 - 2 (2 - sqrt 3)) = 1.732 spike at its node and
+// no more than 0.47 spike elsewhere.
+void made_up_spike(tables::CornerTables& t, bool steered, int quantity, int i0, int j0,
+                   double spike) {
+  t = {};
+  t.domain = {to_fixed(-60.0), to_fixed(60.0), to_fixed(-20.0), to_fixed(20.0), steered,
+              tables::TravelInput::wheel_travel};
+  t.travel_step = to_fixed(120.0 / tables::kTravelIntervals);
+  t.inv_travel_step = Fixed::from_int(1) / t.travel_step;
+  t.rack_step = steered ? to_fixed(40.0 / tables::kRackIntervals) : Fixed::from_int(1);
+  t.inv_rack_step = Fixed::from_int(1) / t.rack_step;
+  t.coefficients[quantity][j0 + 1][i0 + 1] = static_cast<int32_t>(lround(spike * 65536.0));
+}
+
+}  // namespace
+
+// Steered, the travel lines' pass makes the spike's row 1.732 spike at its
+// node, and the rack columns' pass 1.732 x that = 3 spike: 10000 fits
+// (30000); 12000 leaves Q15.16 (32768) in the rack pass (36000, the travel
+// pass's 20785 fitting), 20000 already in the travel pass (34641). Either
+// way out_of_range at the spike's node (travel -60 + 7 x 6, rack -20 +
+// 12 x 2), not at the domain's corner.
+TEST(Tables, CoefficientBeyondTheQ16RangeIsOutOfRangeAtItsNode) {
+  static tables::CornerTables t{};
+  kingpin::Target<Fixed> failed = {};
+  made_up_spike(t, true, 3, 7, 12, 10000.0);
+  LONGS_EQUAL(static_cast<int>(tables::BuildStatus::ok),
+              static_cast<int>(tables::solve_coefficients(t, failed)));
+  for (double spike : {12000.0, 20000.0}) {
+    made_up_spike(t, true, 3, 7, 12, spike);
+    failed = {};
+    LONGS_EQUAL(static_cast<int>(tables::BuildStatus::out_of_range),
+                static_cast<int>(tables::solve_coefficients(t, failed)));
+    DOUBLES_EQUAL(-18.0, to_double(failed.travel), 0.0);
+    DOUBLES_EQUAL(4.0, to_double(failed.rack), 0.0);
+  }
+}
+
+// Not steered: one line (row 1), then copied; the rack reported is 0.
+TEST(Tables, UnsteeredCoefficientBeyondTheQ16RangeIsOutOfRangeAtItsNode) {
+  static tables::CornerTables t{};
+  kingpin::Target<Fixed> failed = {to_fixed(1.0), to_fixed(1.0)};
+  made_up_spike(t, false, 5, 13, 0, 20000.0);
+  LONGS_EQUAL(static_cast<int>(tables::BuildStatus::out_of_range),
+              static_cast<int>(tables::solve_coefficients(t, failed)));
+  DOUBLES_EQUAL(18.0, to_double(failed.travel), 0.0);
+  DOUBLES_EQUAL(0.0, to_double(failed.rack), 0.0);
+}
