@@ -64,7 +64,7 @@ BENCHMARK(BM_ColdPoseFarCorner);
 void BM_DefaultSweep(benchmark::State& state) {
   const Linkage<double>& k = default_linkage();
   kingpin::host::SweepRequest q;
-  q.travel = {true, -60.0, 60.0};
+  q.travel = kingpin::host::Range{-60.0, 60.0};
   for (auto _ : state) benchmark::DoNotOptimize(kingpin::host::sweep_exact(k, q));
 }
 BENCHMARK(BM_DefaultSweep)->Unit(benchmark::kMillisecond);

@@ -18,7 +18,7 @@ const kingpin::host::Car& fs_car() {
 
 void BM_RollSweep101(benchmark::State& state) {
   kingpin::host::VehicleRequest q;
-  q.roll = {true, -3.0, 3.0};
+  q.roll = kingpin::host::Range{-3.0, 3.0};
   q.steps = 100;
   for (auto _ : state) benchmark::DoNotOptimize(kingpin::host::records_of(kingpin::host::run_vehicle(fs_car(), q)));
   state.counters["poses/s"] = benchmark::Counter(101.0 * static_cast<double>(state.iterations()),

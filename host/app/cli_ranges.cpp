@@ -51,7 +51,6 @@ Range parse_range(const std::string& text, const std::string& option, const char
   const size_t colon = text.find(':');
   if (colon == std::string::npos) refuse(option, unit, text, "no ':' between FROM and TO");
   Range r;
-  r.present = true;
   const std::string from = text.substr(0, colon), to = text.substr(colon + 1);
   check_number(parse_number(from, r.from), from, option, unit, text);
   check_number(parse_number(to, r.to), to, option, unit, text);

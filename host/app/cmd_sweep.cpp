@@ -43,7 +43,7 @@ SweepRequest request_from(const SweepOptions& o) {
   q.grid = o.grid;
   if (!o.travel.empty()) q.travel = parse_range(o.travel, "--travel");
   if (!o.rack.empty()) q.rack = parse_range(o.rack, "--rack");
-  if (q.grid && !(q.travel.present && q.rack.present))
+  if (q.grid && !(q.travel && q.rack))
     throw InputError("--grid needs both --travel and --rack");
   check_steps(q.steps, q.grid, 2);
   return q;
@@ -51,10 +51,8 @@ SweepRequest request_from(const SweepOptions& o) {
 
 // Without --travel and --rack: the file's tables.travel, else -50:50.
 void default_travel(SweepRequest& q, const CornerDesign& g) {
-  if (q.travel.present || q.rack.present) return;
-  q.travel.present = true;
-  q.travel.from = g.table_travel.present ? g.table_travel.min : -50.0;
-  q.travel.to = g.table_travel.present ? g.table_travel.max : 50.0;
+  if (q.travel || q.rack) return;
+  q.travel = g.table_travel ? Range{g.table_travel->min, g.table_travel->max} : Range{-50.0, 50.0};
 }
 
 void run(const SweepOptions& o) {

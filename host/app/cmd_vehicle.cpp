@@ -41,7 +41,7 @@ VehicleRequest request_from(const VehicleOptions& o) {
   if (!o.pitch.empty()) q.pitch = parse_range(o.pitch, "--pitch", "deg");
   if (!o.rack.empty()) q.rack = parse_range(o.rack, "--rack", "mm");
   if (!o.steer.empty()) q.steer = parse_range(o.steer, "--steer", "deg");
-  if (!q.heave.present && !q.roll.present && !q.pitch.present && !q.rack.present && !q.steer.present)
+  if (!q.heave && !q.roll && !q.pitch && !q.rack && !q.steer)
     throw InputError("give a motion: --heave, --roll, --pitch, --rack or --steer FROM:TO");
   check_steps(q.steps, q.grid, vehicle_inputs(q));
   if (!o.plot.empty() && !swept(q.heave) && !swept(q.roll) && !swept(q.pitch) && !swept(q.rack) &&

@@ -29,12 +29,8 @@ std::string worst_of(int q, double error, double travel, double rack, const char
 }  // namespace
 
 tables::Domain table_domain(const CornerDesign& g) {
-  const Interval travel = g.table_travel.present
-                              ? g.table_travel
-                              : Interval{true, -kDefaultTableTravelMm, kDefaultTableTravelMm};
-  const Interval rack = g.table_rack.present
-                            ? g.table_rack
-                            : Interval{true, -kDefaultTableRackMm, kDefaultTableRackMm};
+  const Interval travel = g.table_travel.value_or(Interval{-kDefaultTableTravelMm, kDefaultTableTravelMm});
+  const Interval rack = g.table_rack.value_or(Interval{-kDefaultTableRackMm, kDefaultTableRackMm});
   const bool steered = g.steered;
   return {to_fixed(travel.min), to_fixed(travel.max), steered ? to_fixed(rack.min) : fixed::Fixed(),
           steered ? to_fixed(rack.max) : fixed::Fixed(), steered, g.sensor};

@@ -8,16 +8,17 @@
 // converts it, as Pinocchio's ModelTpl::cast does.
 #pragma once
 
+#include <optional>
+
 #include "kinematics/corner_geometry.hpp"
 #include "kinematics/vec3.hpp"
 #include "tables/corner_tables.hpp"
 
 namespace kingpin::host {
 
-// An optional [min, max] interval in mm.
+// A [min, max] interval in mm.
 template <typename T>
 struct IntervalTpl {
-  bool present = false;
   T min = T(0);
   T max = T(0);
 };
@@ -33,8 +34,8 @@ struct CornerDesignTpl {
   // The rack direction as given (re-framed), before normalising: what a
   // written-back file says.
   Vec3<T> rack_axis_given = {T(1), T(0), T(0)};
-  IntervalTpl<T> table_travel;  // the real-time tables' domain, where given
-  IntervalTpl<T> table_rack;
+  std::optional<IntervalTpl<T>> table_travel;  // the real-time tables' domain, where given
+  std::optional<IntervalTpl<T>> table_rack;
   // What the corner's RideHeight Travel signal measures.
   tables::TravelInput sensor = tables::TravelInput::wheel_travel;
 
@@ -53,8 +54,9 @@ Vec3<U> cast_vec(const Vec3<T>& v) {
 }
 
 template <typename U, typename T>
-IntervalTpl<U> cast_interval(const IntervalTpl<T>& i) {
-  return {i.present, static_cast<U>(i.min), static_cast<U>(i.max)};
+std::optional<IntervalTpl<U>> cast_interval(const std::optional<IntervalTpl<T>>& i) {
+  if (!i) return std::nullopt;
+  return IntervalTpl<U>{static_cast<U>(i->min), static_cast<U>(i->max)};
 }
 
 }  // namespace design_cast

@@ -149,7 +149,7 @@ class Reader {
       if (std::fabs(e) > kMaxTableSpanMm)
         fail(line_of(n), key, format_g(e) + " mm is beyond the tables' limit of +-" +
                                   format_g(kMaxTableSpanMm) + " mm");
-    return {true, v[0], v[1]};
+    return {v[0], v[1]};
   }
 
  private:

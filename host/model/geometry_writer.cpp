@@ -44,12 +44,12 @@ void write_geometry(std::ostream& out, const CornerDesign& g, const std::string&
         << "chassis   = " << point(c.points.at(PointId::damper_chassis)) << '\n'
         << "arm       = \"" << (c.damper_carrier == Body::upper_arm ? "upper" : "lower") << "\"\n"
         << "arm_point = " << point(c.points.at(PointId::damper_arm_point)) << '\n';
-  if (g.table_travel.present || g.table_rack.present) {
+  if (g.table_travel || g.table_rack) {
     out << "\n[tables]\n";
-    if (g.table_travel.present)
-      out << "travel = [" << shortest_decimal(g.table_travel.min) << ", " << shortest_decimal(g.table_travel.max) << "]\n";
-    if (g.table_rack.present)
-      out << "rack   = [" << shortest_decimal(g.table_rack.min) << ", " << shortest_decimal(g.table_rack.max) << "]\n";
+    if (g.table_travel)
+      out << "travel = [" << shortest_decimal(g.table_travel->min) << ", " << shortest_decimal(g.table_travel->max) << "]\n";
+    if (g.table_rack)
+      out << "rack   = [" << shortest_decimal(g.table_rack->min) << ", " << shortest_decimal(g.table_rack->max) << "]\n";
   }
   if (g.sensor == tables::TravelInput::damper) out << "\n[sensor]\nkind = \"damper\"\n";
 }

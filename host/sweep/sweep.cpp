@@ -3,9 +3,9 @@
 namespace kingpin::host {
 namespace {
 
-double at(const Range& r, size_t i, int steps) {
-  if (!r.present) return 0.0;
-  return r.from + (r.to - r.from) * static_cast<double>(i) / steps;
+double at(const std::optional<Range>& r, size_t i, int steps) {
+  if (!r) return 0.0;
+  return r->from + (r->to - r->from) * static_cast<double>(i) / steps;
 }
 
 size_t points(const SweepRequest& q) { return static_cast<size_t>(q.steps) + 1; }

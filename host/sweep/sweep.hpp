@@ -17,8 +17,8 @@ namespace kingpin::host {
 // Travel only: parallel wheel travel. Rack only: steer. Both: together along
 // one path, or every combination with `grid` (travel outer, rack inner).
 struct SweepRequest {
-  Range travel;
-  Range rack;
+  std::optional<Range> travel;
+  std::optional<Range> rack;
   int steps = 100;
   bool grid = false;
 };

@@ -46,7 +46,7 @@ Engine parse_engine(const std::string& name) {
 
 EngineSweep run_sweep(Engine engine, const CornerDesign& design, const Linkage<double>& exact,
                       const SourceMap& source, const SweepRequest& q, const SweepRowSink& on_row) {
-  if (q.rack.present && !design.steered)
+  if (q.rack && !design.steered)
     throw InputError(source.path + ": --rack: the corner has no [rack] table (a rear corner's "
                      "toe link does not move); add [rack] to steer it");
   EngineSweep out;

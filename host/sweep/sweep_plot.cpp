@@ -34,8 +34,8 @@ SweepPlot::SweepPlot(std::string title, const SweepRequest& q)
 
 view::Figure SweepPlot::figure() {
   const SweepRequest& q = request_;
-  const bool travel = q.travel.present && q.travel.from != q.travel.to;
-  const bool rack = q.rack.present && q.rack.from != q.rack.to;
+  const bool travel = swept(q.travel);
+  const bool rack = swept(q.rack);
   std::vector<PanelSpec> panels;
   if (travel || !rack) {
     panels.push_back(against_travel(Column::camber_deg));

@@ -27,7 +27,7 @@ std::vector<SweepRecord> around_design(Engine engine, const CornerDesign& design
                                        bool rack) {
   SweepRequest q;
   q.steps = 2;
-  (rack ? q.rack : q.travel) = {true, -kGradientStep, kGradientStep};
+  (rack ? q.rack : q.travel) = Range{-kGradientStep, kGradientStep};
   std::vector<SweepRecord> rows;
   run_sweep(engine, design, exact, source, q, [&rows](const SweepRecord& r) { rows.push_back(r); });
   return rows;

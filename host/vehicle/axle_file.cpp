@@ -66,7 +66,7 @@ LoadedCorner read_corner(const std::string& path, const VehicleFrame& frame, con
     // with the vertical and fore-aft parts turned round.
     g.design.rack_axis_given = {g.design.rack_axis_given.x, -g.design.rack_axis_given.y, -g.design.rack_axis_given.z};
     g.design.geometry.rack_axis = {g.design.geometry.rack_axis.x, -g.design.geometry.rack_axis.y, -g.design.geometry.rack_axis.z};
-    if (g.design.table_rack.present) g.design.table_rack = {true, -g.design.table_rack.max, -g.design.table_rack.min};
+    if (g.design.table_rack) g.design.table_rack = Interval{-g.design.table_rack->max, -g.design.table_rack->min};
   }
   return g;
 }

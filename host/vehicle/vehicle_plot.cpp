@@ -82,7 +82,7 @@ std::vector<Panel> steer_panels(bool ackermann) {
 
 // One input of the request, as the plot names it.
 struct Input {
-  const Range* range;
+  const std::optional<Range>* range;
   CarColumn column;  // its CSV column, whose label and unit it is drawn with
   const char* name;  // in a phrase: "heave", "steering-wheel angle"
   std::vector<Panel> panels;
@@ -91,8 +91,8 @@ struct Input {
 
 // "steering-wheel angle -90 to 90 deg", "heave 10 mm" (a fixed one).
 std::string range_text(const Input& in) {
-  const Range& r = *in.range;
-  return std::string(in.name) + " " + format_g(r.from) + (swept(r) ? " to " + format_g(r.to) : "") + " " +
+  const Range& r = **in.range;
+  return std::string(in.name) + " " + format_g(r.from) + (swept(*in.range) ? " to " + format_g(r.to) : "") + " " +
          in.info().unit;
 }
 
@@ -128,7 +128,7 @@ constexpr size_t kPanelsPerRow = 4;
 
 PlotPage plot_page(const VehicleRequest& q, const Car& car) {
   const bool rear = car.axle(Axle::rear).present;
-  const bool steer = q.steer.present;
+  const bool steer = q.steer.has_value();
   std::vector<Input> inputs = {
       {&q.heave, CarColumn::heave_mm, "heave", heave_panels(rear)},
       {&q.roll, CarColumn::roll_deg, "roll", roll_panels(rear)},
@@ -138,7 +138,7 @@ PlotPage plot_page(const VehicleRequest& q, const Car& car) {
   std::vector<const Input*> moving, fixed;
   for (const Input& in : inputs) {
     if (swept(*in.range)) moving.push_back(&in);
-    else if (in.range->present && in.range->from != 0.0) fixed.push_back(&in);
+    else if (*in.range && (*in.range)->from != 0.0) fixed.push_back(&in);
   }
   // Ackermann % only where the rack alone turns the wheels: any other input
   // away from design adds bump, roll or pitch steer to both wheels' angles,

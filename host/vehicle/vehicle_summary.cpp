@@ -20,10 +20,10 @@ constexpr Column kCornerQuantities[] = {
 };
 
 // The request for one input at design - h, design, design + h.
-VehicleRequest around_design(Range VehicleRequest::*input) {
+VehicleRequest around_design(std::optional<Range> VehicleRequest::*input) {
   VehicleRequest q;
   q.steps = 2;
-  q.*input = {true, -kGradientStep, kGradientStep};
+  q.*input = Range{-kGradientStep, kGradientStep};
   return q;
 }
 
@@ -37,7 +37,7 @@ VehicleDesignPoint vehicle_design_point(const Car& car, const VehicleRequest& q)
   VehicleDesignPoint p;
   p.value = record_of(evaluate(car, 0, VehicleInputs{}, design_state(car)));
   const struct {
-    Range VehicleRequest::*input;
+    std::optional<Range> VehicleRequest::*input;
     const char* per;
   } inputs[] = {{&VehicleRequest::heave, "per mm heave"},  {&VehicleRequest::roll, "per deg roll"},
                 {&VehicleRequest::pitch, "per deg pitch"}, {&VehicleRequest::rack, "per mm rack"},

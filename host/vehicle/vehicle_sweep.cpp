@@ -8,23 +8,23 @@
 namespace kingpin::host {
 namespace {
 
-double at(const Range& r, size_t i, int steps) {
-  if (!r.present) return 0.0;
-  return r.from + (r.to - r.from) * static_cast<double>(i) / steps;
+double at(const std::optional<Range>& r, size_t i, int steps) {
+  if (!r) return 0.0;
+  return r->from + (r->to - r->from) * static_cast<double>(i) / steps;
 }
 
 // The ranges in grid order, with the rack's own (from --steer if given).
 struct Axis {
-  const Range* range;
+  const std::optional<Range>* range;
   double VehicleInputs::*field;
   double scale;  // rack mm per unit of the range (steer: ratio / 360)
 };
 
-void check_body_angle(const Range& r, const char* option, const char* what) {
-  if (!r.present) return;
-  if (std::fabs(r.from) <= kMaxBodyAngleDeg && std::fabs(r.to) <= kMaxBodyAngleDeg) return;
+void check_body_angle(const std::optional<Range>& r, const char* option, const char* what) {
+  if (!r) return;
+  if (std::fabs(r->from) <= kMaxBodyAngleDeg && std::fabs(r->to) <= kMaxBodyAngleDeg) return;
   char got[64];
-  std::snprintf(got, sizeof got, "%.10g:%.10g", r.from, r.to);
+  std::snprintf(got, sizeof got, "%.10g:%.10g", r->from, r->to);
   throw InputError(std::string(option) + ": must lie within -45..45 deg (body " + what +
                    " relative to the ground), got " + got);
 }
@@ -32,20 +32,20 @@ void check_body_angle(const Range& r, const char* option, const char* what) {
 std::vector<Axis> axes_of(const VehicleRequest& q, const Car& car) {
   check_body_angle(q.roll, "--roll", "roll");
   check_body_angle(q.pitch, "--pitch", "pitch");
-  if (q.rack.present && q.steer.present) throw InputError("--rack and --steer: give one of them");
-  const bool steers = q.rack.present || q.steer.present;
+  if (q.rack && q.steer) throw InputError("--rack and --steer: give one of them");
+  const bool steers = q.rack || q.steer;
   if (steers && !car.axle(Axle::front).steered)
-    throw InputError(car.path + ": " + (q.rack.present ? "--rack" : "--steer") +
+    throw InputError(car.path + ": " + (q.rack ? "--rack" : "--steer") +
                      ": the front axle has no [front.rack] table to steer it");
-  if (q.steer.present && !car.data.has_rack_ratio)
+  if (q.steer && !car.data.has_rack_ratio)
     throw InputError(car.path + ": --steer: needs [vehicle] rack_ratio (mm of rack per "
                      "steering-wheel turn); or give --rack in mm");
   std::vector<Axis> axes;
-  if (q.heave.present) axes.push_back({&q.heave, &VehicleInputs::heave_mm, 1.0});
-  if (q.roll.present) axes.push_back({&q.roll, &VehicleInputs::roll_deg, 1.0});
-  if (q.pitch.present) axes.push_back({&q.pitch, &VehicleInputs::pitch_deg, 1.0});
-  if (q.rack.present) axes.push_back({&q.rack, &VehicleInputs::rack_mm, 1.0});
-  if (q.steer.present) axes.push_back({&q.steer, &VehicleInputs::rack_mm, car.data.rack_ratio / 360.0});
+  if (q.heave) axes.push_back({&q.heave, &VehicleInputs::heave_mm, 1.0});
+  if (q.roll) axes.push_back({&q.roll, &VehicleInputs::roll_deg, 1.0});
+  if (q.pitch) axes.push_back({&q.pitch, &VehicleInputs::pitch_deg, 1.0});
+  if (q.rack) axes.push_back({&q.rack, &VehicleInputs::rack_mm, 1.0});
+  if (q.steer) axes.push_back({&q.steer, &VehicleInputs::rack_mm, car.data.rack_ratio / 360.0});
   return axes;
 }
 
@@ -68,8 +68,8 @@ VehicleInputs target(const std::vector<Axis>& axes, const VehicleRequest& q, siz
 void check_vehicle_request(const VehicleRequest& q, const Car& car) { axes_of(q, car); }
 
 int vehicle_inputs(const VehicleRequest& q) {
-  return static_cast<int>(q.heave.present) + q.roll.present + q.pitch.present + q.rack.present +
-         q.steer.present;
+  return static_cast<int>(q.heave.has_value()) + q.roll.has_value() + q.pitch.has_value() +
+         q.rack.has_value() + q.steer.has_value();
 }
 
 size_t vehicle_row_count(const VehicleRequest& q) {

@@ -15,11 +15,11 @@
 namespace kingpin::host {
 
 struct VehicleRequest {
-  Range heave;  // mm
-  Range roll;   // deg
-  Range pitch;  // deg
-  Range rack;   // mm
-  Range steer;  // steering-wheel deg (instead of rack; needs [vehicle] rack_ratio)
+  std::optional<Range> heave;  // mm
+  std::optional<Range> roll;   // deg
+  std::optional<Range> pitch;  // deg
+  std::optional<Range> rack;   // mm
+  std::optional<Range> steer;  // steering-wheel deg (instead of rack; needs [vehicle] rack_ratio)
   int steps = 100;
   bool grid = false;
 };

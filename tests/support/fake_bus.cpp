@@ -155,11 +155,11 @@ using kingpin::host::to_fixed;
 
 bool build(const kingpin::host::LoadedCorner& g, bool steered, kingpin::tables::CornerTables& out) {
   kingpin::tables::Domain d = {};
-  d.travel_min = to_fixed(g.design.table_travel.min);
-  d.travel_max = to_fixed(g.design.table_travel.max);
+  d.travel_min = to_fixed(g.design.table_travel->min);
+  d.travel_max = to_fixed(g.design.table_travel->max);
   if (steered) {
-    d.rack_min = to_fixed(g.design.table_rack.min);
-    d.rack_max = to_fixed(g.design.table_rack.max);
+    d.rack_min = to_fixed(g.design.table_rack->min);
+    d.rack_max = to_fixed(g.design.table_rack->max);
   }
   d.steered = steered;
   const kingpin::module::ConfigureResult r = kingpin::module::configure(to_fixed(g.design.geometry), d, out);
@@ -177,17 +177,17 @@ const FsSetup& fs_setup() {
     g_built = true;
     const kingpin::host::LoadedCorner front = kingpin::host::load_geometry(fixed_helpers::example_path("fs_front.toml"));
     const kingpin::host::LoadedCorner rear = kingpin::host::load_geometry(fixed_helpers::example_path("fs_rear.toml"));
-    g_ok = front.design.table_travel.present && front.design.table_rack.present && front.design.steered &&
-           rear.design.table_travel.present && !rear.design.steered && build(front, true, g_setup.front) &&
+    g_ok = front.design.table_travel.has_value() && front.design.table_rack.has_value() && front.design.steered &&
+           rear.design.table_travel.has_value() && !rear.design.steered && build(front, true, g_setup.front) &&
            build(rear, false, g_setup.rear);
     g_setup.front_linkage = kingpin::host::build_linkage(front);
     g_setup.rear_linkage = kingpin::host::build_linkage(rear);
-    g_setup.travel_min = front.design.table_travel.min;
-    g_setup.travel_max = front.design.table_travel.max;
-    g_setup.rack_min = front.design.table_rack.min;
-    g_setup.rack_max = front.design.table_rack.max;
-    g_setup.rear_travel_min = rear.design.table_travel.min;
-    g_setup.rear_travel_max = rear.design.table_travel.max;
+    g_setup.travel_min = front.design.table_travel->min;
+    g_setup.travel_max = front.design.table_travel->max;
+    g_setup.rack_min = front.design.table_rack->min;
+    g_setup.rack_max = front.design.table_rack->max;
+    g_setup.rear_travel_min = rear.design.table_travel->min;
+    g_setup.rear_travel_max = rear.design.table_travel->max;
     g_setup.geometry_id = kingpin::module::tables_id(g_setup.rear, kingpin::module::tables_id(g_setup.front));
   }
   if (!g_ok) FAIL("fs_front.toml / fs_rear.toml did not configure");

@@ -36,7 +36,8 @@ TEST(CornerDesign, CastsToAWiderTypeAndBackUnchanged) {
   CHECK(back.geometry.has_damper == d.geometry.has_damper);
   CHECK(back.geometry.damper_carrier == d.geometry.damper_carrier);
   CHECK(back.static_camber_deg == d.static_camber_deg && back.steered == d.steered);
-  CHECK(back.table_travel.min == d.table_travel.min && back.table_rack.max == d.table_rack.max);
+  CHECK(d.table_travel && d.table_rack && back.table_travel && back.table_rack);
+  CHECK(back.table_travel->min == d.table_travel->min && back.table_rack->max == d.table_rack->max);
   CHECK(back.sensor == d.sensor);
 }
 

@@ -51,7 +51,7 @@ TEST(VehicleAxle, ParallelogramAxleRollCentreIsOnTheGround) {
   const CornerGeometry<double> g = geometries::parallelogram();
   const Car car = car_of(g, false, g);
   VehicleRequest q;
-  q.heave = {true, 0.0, 30.0};
+  q.heave = kingpin::host::Range{0.0, 30.0};
   q.steps = 3;
   const std::vector<VehicleRecord> rows = vehicle_cars::run(car, q);
   DOUBLES_EQUAL(0.0, *at(rows[0], "front_rc_height_mm"), 0.0);
@@ -106,7 +106,7 @@ TEST(VehicleAxle, AckermannOfAHandBuiltLinkage) {
   DOUBLES_EQUAL(1600.0, car.wheelbase(), 0.0);
   DOUBLES_EQUAL(1200.0, car.track(kingpin::host::Axle::front), 0.0);
   VehicleRequest turn;
-  turn.rack = {true, r0, -r0};  // left turn, straight, right turn
+  turn.rack = kingpin::host::Range{r0, -r0};  // left turn, straight, right turn
   turn.steps = 2;
   const std::vector<VehicleRecord> rows = vehicle_cars::run(car, turn);
   DOUBLES_EQUAL(20.0, *at(rows[0], "fl_steer_deg"), 1e-9);
@@ -116,7 +116,7 @@ TEST(VehicleAxle, AckermannOfAHandBuiltLinkage) {
   DOUBLES_EQUAL(100.0, *at(rows[2], "front_ackermann_pct"), 1e-6);  // the mirror image
   // Halfway to that lock the linkage is near, not at, the ideal.
   VehicleRequest half;
-  half.rack = {true, r0 / 2, r0 / 2};
+  half.rack = kingpin::host::Range{r0 / 2, r0 / 2};
   half.steps = 1;
   const double pct = *at(vehicle_cars::run(car, half)[0], "front_ackermann_pct");
   CHECK(std::fabs(pct - 100.0) > 1e-3 && std::fabs(pct - 100.0) < 20.0);
@@ -149,7 +149,7 @@ TEST(VehicleAxle, AntiGeometryFromKnownSideViewCentres) {
                          "front_drive_share = 0.3\nrear_brakes = \"inboard\"\nfront_drive = \"inboard\"\n"
                          "rear_drive = \"outboard\"\n");
   VehicleRequest q;
-  q.heave = {true, 0.0, 0.0};
+  q.heave = kingpin::host::Range{0.0, 0.0};
   q.steps = 1;
   const VehicleRecord r = vehicle_cars::run(car, q)[0];
   DOUBLES_EQUAL(-2000.0, *at(r, "fl_svic_z"), 1e-9);
@@ -176,7 +176,7 @@ TEST(VehicleAxle, AntiGeometryOfParallelSideViewArms) {
                          "cg_height = 300.0\ncg_from_front = 800.0\nfront_brake_share = 0.65\n"
                          "front_drive_share = 0.0\nfront_brakes = \"inboard\"\n");
   VehicleRequest q;
-  q.heave = {true, 0.0, 0.0};
+  q.heave = kingpin::host::Range{0.0, 0.0};
   q.steps = 1;
   const VehicleRecord r = vehicle_cars::run(car, q)[0];
   CHECK(!at(r, "fl_svic_z").has_value());

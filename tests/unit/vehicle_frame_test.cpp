@@ -21,10 +21,10 @@ std::vector<VehicleRecord> rows_in(const vehicle_text::Frame& frame) {
   const kingpin::host::Car car =
       vehicle_cars::parse(vehicle_text::vehicle_toml(front, &rear, vehicle_cars::kVehicleData, frame));
   VehicleRequest q;
-  q.heave = {true, -10.0, 10.0};
-  q.roll = {true, -2.0, 2.0};
-  q.pitch = {true, -1.0, 1.0};
-  q.rack = {true, -10.0, 10.0};
+  q.heave = kingpin::host::Range{-10.0, 10.0};
+  q.roll = kingpin::host::Range{-2.0, 2.0};
+  q.pitch = kingpin::host::Range{-1.0, 1.0};
+  q.rack = kingpin::host::Range{-10.0, 10.0};
   q.steps = 4;
   return vehicle_cars::run(car, q);
 }

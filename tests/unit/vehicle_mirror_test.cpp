@@ -34,8 +34,8 @@ Car built(bool explicit_right) {
 
 VehicleRequest roll_to(double deg) {
   VehicleRequest q;
-  q.roll = {true, 0.0, deg};
-  q.heave = {true, 0.0, 8.0};
+  q.roll = kingpin::host::Range{0.0, deg};
+  q.heave = kingpin::host::Range{0.0, 8.0};
   q.steps = 6;
   return q;
 }
@@ -72,8 +72,8 @@ TEST(VehicleMirror, ExplicitlyMirroredRightGivesTheSameBits) {
   const Car explicit_right = built(true);
   CHECK(!explicit_right.corner(CornerId::fr).mirrored);
   VehicleRequest q = roll_to(3.0);
-  q.rack = {true, -15.0, 15.0};
-  q.pitch = {true, -1.0, 1.0};
+  q.rack = kingpin::host::Range{-15.0, 15.0};
+  q.pitch = kingpin::host::Range{-1.0, 1.0};
   const std::vector<VehicleRecord> a = vehicle_cars::run(implicit, q);
   const std::vector<VehicleRecord> b = vehicle_cars::run(explicit_right, q);
   CHECK(a.size() == b.size());

@@ -63,11 +63,11 @@ TEST_GROUP(VehicleMotion){};
 TEST(VehicleMotion, HeaveOfASymmetricAxleIsTheCornersParallelTravel) {
   const Car car = vehicle_cars::fs_car();
   VehicleRequest q;
-  q.heave = {true, -30.0, 30.0};
+  q.heave = kingpin::host::Range{-30.0, 30.0};
   q.steps = 6;
   const std::vector<VehicleRecord> rows = vehicle_cars::run(car, q);
   kingpin::host::SweepRequest s;
-  s.travel = {true, -30.0, 30.0};
+  s.travel = kingpin::host::Range{-30.0, 30.0};
   s.steps = 6;
   for (int k = 0; k < 4; ++k) {
     const std::vector<kingpin::host::SweepRecord> sweep =
@@ -88,8 +88,8 @@ TEST(VehicleMotion, HeaveOfASymmetricAxleIsTheCornersParallelTravel) {
 TEST(VehicleMotion, ZeroRollAndPitchIsTheDesign) {
   const Car car = vehicle_cars::fs_car();
   VehicleRequest q;
-  q.roll = {true, 0.0, 0.0};
-  q.pitch = {true, 0.0, 0.0};
+  q.roll = kingpin::host::Range{0.0, 0.0};
+  q.pitch = kingpin::host::Range{0.0, 0.0};
   q.steps = 1;
   const std::vector<VehicleRecord> rows = vehicle_cars::run(car, q);
   for (int k = 0; k < 4; ++k) {
@@ -165,7 +165,7 @@ TEST(VehicleMotion, EveryPoseMeetsItsAxleConditions) {
 TEST(VehicleMotion, CamberToTheGroundInRoll) {
   const Car car = vehicle_cars::fs_car();
   VehicleRequest q;
-  q.roll = {true, -2.5, 2.5};
+  q.roll = kingpin::host::Range{-2.5, 2.5};
   q.steps = 5;
   for (const VehicleRecord& r : vehicle_cars::run(car, q)) {
     const double roll = *at(r, "roll_deg") * M_PI / 180.0;
@@ -188,7 +188,7 @@ TEST(VehicleMotion, CamberToTheGroundInRoll) {
 TEST(VehicleMotion, PitchTurnsAboutTheCg) {
   const Car car = vehicle_cars::fs_car();
   VehicleRequest q;
-  q.pitch = {true, -1.5, 1.5};
+  q.pitch = kingpin::host::Range{-1.5, 1.5};
   q.steps = 6;
   const double xf = car.axle(Axle::front).x, xr = car.axle(Axle::rear).x, xg = car.cg_x();
   for (const VehicleRecord& r : vehicle_cars::run(car, q)) {

@@ -48,27 +48,27 @@ TEST_GROUP(VehicleReach){};
 TEST(VehicleReach, DeepRollInOneStepIsTheDeepRollInTen) {
   const Car car = vehicle_cars::fs_car();
   VehicleRequest q;
-  q.roll = {true, 0.0, 30.0};
+  q.roll = kingpin::host::Range{0.0, 30.0};
   const VehicleRecord ten = last_row(car, q, 10);
   CHECK(*at(ten, "fl_travel_mm") < -260.0);
-  q.roll = {true, 30.0, 30.0};
+  q.roll = kingpin::host::Range{30.0, 30.0};
   check_same_wheels(last_row(car, q, 1), ten);
-  q.roll = {true, 0.0, -30.0};
+  q.roll = kingpin::host::Range{0.0, -30.0};
   const VehicleRecord ten_other_way = last_row(car, q, 10);
-  q.roll = {true, -30.0, -30.0};
+  q.roll = kingpin::host::Range{-30.0, -30.0};
   check_same_wheels(last_row(car, q, 1), ten_other_way);
 }
 
 TEST(VehicleReach, DeepRollAndPitchInOneStep) {
   const Car car = vehicle_cars::fs_car();
   VehicleRequest q;
-  q.roll = {true, 0.0, 25.0};
-  q.pitch = {true, 0.0, 4.0};
-  q.heave = {true, 0.0, -10.0};
+  q.roll = kingpin::host::Range{0.0, 25.0};
+  q.pitch = kingpin::host::Range{0.0, 4.0};
+  q.heave = kingpin::host::Range{0.0, -10.0};
   const VehicleRecord twenty = last_row(car, q, 20);
-  q.roll = {true, 25.0, 25.0};
-  q.pitch = {true, 4.0, 4.0};
-  q.heave = {true, -10.0, -10.0};
+  q.roll = kingpin::host::Range{25.0, 25.0};
+  q.pitch = kingpin::host::Range{4.0, 4.0};
+  q.heave = kingpin::host::Range{-10.0, -10.0};
   check_same_wheels(last_row(car, q, 1), twenty);
 }
 
@@ -77,7 +77,7 @@ TEST(VehicleReach, DeepRollAndPitchInOneStep) {
 TEST(VehicleReach, BeyondReachNamesThePoseAndTheRange) {
   const Car car = vehicle_cars::fs_car();
   VehicleRequest q;
-  q.roll = {true, 40.0, 40.0};
+  q.roll = kingpin::host::Range{40.0, 40.0};
   q.steps = 1;
   const std::string m = unreachable_text(car, q);
   STRCMP_CONTAINS("heave 0.00 mm, roll 40.00 deg, pitch 0.00 deg, rack 0.00 mm cannot be reached: the front "

@@ -19,15 +19,15 @@ TEST_GROUP(VehicleSummary){};
 TEST(VehicleSummary, GradientsAreTheSlopeAtDesign) {
   const kingpin::host::Car car = vehicle_cars::fs_car();
   VehicleRequest q;
-  q.heave = {true, -20.0, 20.0};
-  q.roll = {true, -2.0, 2.0};
-  q.steer = {true, -60.0, 60.0};
+  q.heave = kingpin::host::Range{-20.0, 20.0};
+  q.roll = kingpin::host::Range{-2.0, 2.0};
+  q.steer = kingpin::host::Range{-60.0, 60.0};
   const kingpin::host::VehicleDesignPoint p = kingpin::host::vehicle_design_point(car, q);
   CHECK(p.slopes.size() == 3);
   STRCMP_EQUAL("per mm heave", p.slopes[0].per.c_str());
   STRCMP_EQUAL("per deg roll", p.slopes[1].per.c_str());
   STRCMP_EQUAL("per deg steering", p.slopes[2].per.c_str());
-  Range VehicleRequest::*const inputs[] = {&VehicleRequest::heave, &VehicleRequest::roll,
+  std::optional<Range> VehicleRequest::*const inputs[] = {&VehicleRequest::heave, &VehicleRequest::roll,
                                             &VehicleRequest::steer};
   const char* const columns[] = {"fl_camber_deg",       "fr_camber_ground_deg", "fl_toe_deg",
                                  "rr_toe_deg",          "fl_steer_deg",         "front_rc_height_mm",
@@ -35,7 +35,7 @@ TEST(VehicleSummary, GradientsAreTheSlopeAtDesign) {
                                  "front_anti_dive_pct", "rl_motion_ratio"};
   for (int i = 0; i < 3; ++i) {
     VehicleRequest fd;
-    fd.*inputs[i] = {true, -0.05, 0.05};
+    fd.*inputs[i] = kingpin::host::Range{-0.05, 0.05};
     fd.steps = 2;
     const std::vector<VehicleRecord> three = vehicle_cars::run(car, fd);
     for (const char* c : columns) {
