@@ -29,6 +29,7 @@ namespace kingpin {
 
 constexpr int kUnknowns = 9;         // UBJ, LBJ, TRO coordinates
 constexpr int kDistanceResiduals = 8;  // r0..r7
+constexpr int kHeightResidual = kDistanceResiduals;  // r8, the last
 
 // The solved points, in the order of their unknown blocks (x, y, z each).
 constexpr int kUnknownBlocks = 3;
@@ -200,7 +201,7 @@ constexpr void residuals(const Linkage<T>& k, const Pose<T>& p,
                                      k.length_sq[i], k.inv_length[i]);
   }
   const T wheel_centre_y = p.lbj.y + body_point_height(k.wheel_centre, p.ubj - p.lbj, p.tro - p.lbj);
-  r[8] = wheel_centre_y - (k.geometry.points.at(kHeight.point).y + t.travel);
+  r[kHeightResidual] = wheel_centre_y - (k.geometry.points.at(kHeight.point).y + t.travel);
 }
 
 // Jacobian dr/dx at pose p (rows: residuals, columns: UBJ xyz, LBJ xyz, TRO xyz).
@@ -228,9 +229,9 @@ constexpr void jacobian(const Linkage<T>& k, const Pose<T>& p, const T& rack,
   const T gu[3] = {du.x, du.y, du.z};
   const T gv[3] = {dv.x, dv.y, dv.z};
   for (int a = 0; a < 3; ++a) {
-    jac[8][a] = gu[a];
-    jac[8][6 + a] = gv[a];
-    jac[8][3 + a] = (a == 1 ? one : zero) - gu[a] - gv[a];
+    jac[kHeightResidual][a] = gu[a];
+    jac[kHeightResidual][6 + a] = gv[a];
+    jac[kHeightResidual][3 + a] = (a == 1 ? one : zero) - gu[a] - gv[a];
   }
 }
 

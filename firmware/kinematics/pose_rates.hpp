@@ -1,8 +1,9 @@
 // How a solved pose moves with travel and with rack: the implicit-function
 // theorem on the constraints r(x; travel, rack) = 0 (linkage.hpp) gives
-//   J dx/dtravel = e8                      (r8 falls 1 mm per mm of travel)
-//   J dx/drack   = e7 (TRO - TRI) . a / L7  (the tie rod's residual falls as
-//                                           its inner end moves along a)
+//   J dx/dtravel = e8 (r8, the height residual, falls 1 mm per mm of travel)
+//   J dx/drack   = sum over the residuals i whose fixed end is on the rack
+//                  (the tie rod's, r7) of ei d_i . a / L_i: each falls as
+//                  that end moves along a (d_i from it to the solved point)
 // with J the constraint Jacobian at the pose: exact rates, one
 // factorisation, no finite difference.
 #pragma once
@@ -33,12 +34,14 @@ constexpr bool pose_rates(const Linkage<T>& k, const Pose<T>& p, const T& rack,
   if (!lu_factor(f)) return false;
   T rhs[kUnknowns] = {};
   T x[kUnknowns] = {};
-  rhs[8] = Math<T>::from_int(1);
+  rhs[kHeightResidual] = Math<T>::from_int(1);
   lu_solve(f, rhs, x);
   per_travel = detail::pose_of(x);
   if (per_rack != nullptr) {
     T b[kUnknowns] = {};
-    b[7] = dot(p.tro - rack_inner(k, rack), k.geometry.rack_axis) * k.inv_length[7];
+    for (int i = 0; i < kDistanceResiduals; ++i)  // the residuals whose fixed end the rack moves
+      if (detail::joins(i).on_rack)
+        b[i] = dot(detail::residual_vector(k, p, i, rack), k.geometry.rack_axis) * k.inv_length[i];
     lu_solve(f, b, x);
     *per_rack = detail::pose_of(x);
   }
