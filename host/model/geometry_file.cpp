@@ -8,7 +8,9 @@
 #include <initializer_list>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
 #include <toml++/toml.h>
 
 #include "common/degrees.hpp"
@@ -72,7 +74,7 @@ class Reader {
   }
 
   void only_keys(const toml::table& t, const std::string& table_name,
-                 std::initializer_list<const char*> allowed) const {
+                 const std::vector<const char*>& allowed) const {
     for (auto&& [key, node] : t) {
       bool known = false;
       for (const char* a : allowed) known = known || key.str() == a;
@@ -177,15 +179,16 @@ class Reader {
 };
 
 void read_hardpoints(const Reader& r, const toml::table& t, LoadedCorner& g) {
-  r.only_keys(t, "hardpoints",
-              {"upper_front", "upper_rear", "upper_ball_joint", "lower_front",
-               "lower_rear", "lower_ball_joint", "tie_rod_inner",
-               "tie_rod_outer", "wheel_centre"});
-  for (int i = 0; i < kHardpointCount; ++i) {
-    const PointInfo& p = kPoints[i];
+  // Every point kPoints places in [hardpoints], each required.
+  std::vector<const char*> keys;
+  for (const PointInfo& p : kPoints)
+    if (std::string_view(p.table) == "hardpoints") keys.push_back(p.name);
+  r.only_keys(t, "hardpoints", keys);
+  for (const PointInfo& p : kPoints) {
+    if (std::string_view(p.table) != "hardpoints") continue;
     const toml::node* n = r.find(t, "hardpoints", p.name, true);
     g.design.geometry.points.at(p.id) = r.point(*n, std::string(p.table) + "." + p.name);
-    g.source.point_line[i] = Reader::line_of(*n);
+    g.source.point_line[index_of(p.id)] = Reader::line_of(*n);
   }
 }
 
