@@ -10,6 +10,7 @@
 
 #include "kinematics/corner_geometry.hpp"
 #include "kinematics/vec3.hpp"
+#include "model/kinematics_cast.hpp"
 #include "tables/corner_tables.hpp"
 
 namespace kingpin::host {
@@ -48,11 +49,6 @@ using CornerDesign = CornerDesignTpl<double>;
 namespace design_cast {
 
 template <typename U, typename T>
-Vec3<U> cast_vec(const Vec3<T>& v) {
-  return {static_cast<U>(v.x), static_cast<U>(v.y), static_cast<U>(v.z)};
-}
-
-template <typename U, typename T>
 IntervalTpl<U> cast_interval(const IntervalTpl<T>& i) {
   return {i.present, static_cast<U>(i.min), static_cast<U>(i.max)};
 }
@@ -63,18 +59,10 @@ template <typename T>
 template <typename U>
 CornerDesignTpl<U> CornerDesignTpl<T>::cast() const {
   CornerDesignTpl<U> d;
-  for (int i = 0; i < kPointCount; ++i) d.geometry.points.point[i] = design_cast::cast_vec<U>(geometry.points.point[i]);
-  d.geometry.spin_axis = design_cast::cast_vec<U>(geometry.spin_axis);
-  d.geometry.wheel_radius = static_cast<U>(geometry.wheel_radius);
-  d.geometry.static_toe_deg = static_cast<U>(geometry.static_toe_deg);
-  d.geometry.rack_axis = design_cast::cast_vec<U>(geometry.rack_axis);
-  d.geometry.has_track = geometry.has_track;
-  d.geometry.track = static_cast<U>(geometry.track);
-  d.geometry.has_damper = geometry.has_damper;
-  d.geometry.damper_carrier = geometry.damper_carrier;
+  d.geometry = kinematics_cast::geometry<U>(geometry);
   d.static_camber_deg = static_cast<U>(static_camber_deg);
   d.steered = steered;
-  d.rack_axis_given = design_cast::cast_vec<U>(rack_axis_given);
+  d.rack_axis_given = kinematics_cast::vec<U>(rack_axis_given);
   d.table_travel = design_cast::cast_interval<U>(table_travel);
   d.table_rack = design_cast::cast_interval<U>(table_rack);
   d.sensor = sensor;
