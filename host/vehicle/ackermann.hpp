@@ -15,8 +15,9 @@ namespace kingpin::host {
 constexpr double kMinAckermannSteerDeg = 0.1;
 
 // Road-wheel steer angles in degrees, left turn positive for both wheels;
-// the design wheelbase and track in mm.
-std::optional<double> ackermann_pct(double left_deg, double right_deg, double wheelbase,
-                                    double track);
+// the design wheelbase and track in mm. Templated on the car's number type:
+// defined in ackermann_impl.hpp, instantiated for double in the .cpp.
+template <typename T>
+std::optional<T> ackermann_pct(const T& left_deg, const T& right_deg, const T& wheelbase, const T& track);
 
 }  // namespace kingpin::host

@@ -21,14 +21,18 @@
 
 namespace kingpin::host {
 
+// Templated on the car's number type: defined in anti_geometry_impl.hpp,
+// instantiated for double in the .cpp.
+
 // One side's value; `at` says where the torque is reacted.
-std::optional<double> side_anti_pct(const CornerModel& m, const Characteristics<double>& c,
-                                    Axle axle, Mount at, double share, const VehicleData& car,
-                                    const GroundFrame& ground);
+template <typename T>
+std::optional<T> side_anti_pct(const CornerModelTpl<T>& m, const Characteristics<T>& c, Axle axle, Mount at,
+                               const T& share, const VehicleDataTpl<T>& car, const GroundFrameTpl<T>& ground);
 
 // The axle's: the mean of its two sides'.
-std::optional<double> axle_anti_pct(const AxleModel& axle, const Characteristics<double>& left,
-                                    const Characteristics<double>& right, Axle which, Mount at,
-                                    double share, const VehicleData& car, const GroundFrame& ground);
+template <typename T>
+std::optional<T> axle_anti_pct(const AxleModelTpl<T>& axle, const Characteristics<T>& left,
+                               const Characteristics<T>& right, Axle which, Mount at, const T& share,
+                               const VehicleDataTpl<T>& car, const GroundFrameTpl<T>& ground);
 
 }  // namespace kingpin::host

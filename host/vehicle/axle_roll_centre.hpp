@@ -17,15 +17,20 @@
 
 namespace kingpin::host {
 
-struct AxleRollCentre {
-  std::optional<double> height;   // mm above the ground, along its normal
-  std::optional<double> lateral;  // mm, body y: + left of the centre plane
+// Templated on the car's number type: defined in axle_roll_centre_impl.hpp,
+// instantiated for double in the .cpp.
+template <typename T>
+struct AxleRollCentreTpl {
+  std::optional<T> height;   // mm above the ground, along its normal
+  std::optional<T> lateral;  // mm, body y: + left of the centre plane
 };
+using AxleRollCentre = AxleRollCentreTpl<double>;
 
 // `left`/`right`: the axle's two corners' characteristics at the pose;
 // `ground_height`: the ground's height along the normal (wheel_on_ground.hpp).
-AxleRollCentre axle_roll_centre(const AxleModel& axle, const Characteristics<double>& left,
-                                const Characteristics<double>& right, const GroundFrame& ground,
-                                double ground_height);
+template <typename T>
+AxleRollCentreTpl<T> axle_roll_centre(const AxleModelTpl<T>& axle, const Characteristics<T>& left,
+                                      const Characteristics<T>& right, const GroundFrameTpl<T>& ground,
+                                      const T& ground_height);
 
 }  // namespace kingpin::host

@@ -31,24 +31,37 @@ constexpr double kAxleToleranceMm = 1e-9;
 constexpr int kMaxAxleIterations = 24;
 constexpr int kMaxAxleHalvings = 20;
 
-struct CornerState {
-  Pose<double> pose;
-  Target<double> at = {0.0, 0.0};  // travel and (this corner's) rack solved
-  int iterations = 0;              // corner Newton iterations of the last axle solve
-};
+// Templated on the car's number type (vehicle/car.hpp): the definitions
+// are in axle_solve_impl.hpp, instantiated for double in the .cpp. A
+// number type with derivative parts (common/dual.hpp) has them settled
+// after every converged corner and axle solve (axle_solve_impl.hpp), its
+// values taking the double solve's path to the bit.
 
-struct AxleState {
-  CornerState side[2];  // left, right
-  int iterations = 0;   // Newton iterations of the axle condition
+template <typename T>
+struct CornerStateTpl {
+  Pose<T> pose;
+  Target<T> at = {T(0), T(0)};  // travel and (this corner's) rack solved
+  int iterations = 0;           // corner Newton iterations of the last axle solve
 };
+using CornerState = CornerStateTpl<double>;
 
-AxleState design_state(const AxleModel& axle);
-
-struct AxleGoal {
-  Vec3<double> normal;  // the ground's unit normal, body frame
-  double mean_travel;   // mm
-  double rack;          // mm, the car's: the left corner's, minus the right's
+template <typename T>
+struct AxleStateTpl {
+  CornerStateTpl<T> side[2];  // left, right
+  int iterations = 0;         // Newton iterations of the axle condition
 };
+using AxleState = AxleStateTpl<double>;
+
+template <typename T>
+AxleStateTpl<T> design_state(const AxleModelTpl<T>& axle);
+
+template <typename T>
+struct AxleGoalTpl {
+  Vec3<T> normal;  // the ground's unit normal, body frame
+  T mean_travel;   // mm
+  T rack;          // mm, the car's: the left corner's, minus the right's
+};
+using AxleGoal = AxleGoalTpl<double>;
 
 // From `state` (solved: the warm start) to `goal`. Throws UnreachableError
 // naming `pose` (the vehicle inputs, as text): when a wheel cannot reach
@@ -56,7 +69,8 @@ struct AxleGoal {
 // contact patches do not come onto one plane within the wheels' reach (or
 // the bounds), the axle, both wheels' reachable travel and how near the
 // patches came.
-void solve_axle(const AxleModel& axle, Axle which, const AxleGoal& goal, AxleState& state,
+template <typename T>
+void solve_axle(const AxleModelTpl<T>& axle, Axle which, const AxleGoalTpl<T>& goal, AxleStateTpl<T>& state,
                 const std::string& pose);
 
 }  // namespace kingpin::host

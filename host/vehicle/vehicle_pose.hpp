@@ -40,44 +40,61 @@ struct VehicleInputs {
 // "heave 0.00 mm, roll 2.00 deg, pitch 0.00 deg, rack 0.00 mm"
 std::string describe(const VehicleInputs& in);
 
-struct VehicleState {
-  std::array<AxleState, 2> axle;  // front, rear (absent: unused)
-};
+// Templated on the car's number type (vehicle/car.hpp), the inputs staying
+// double: the definitions are in vehicle_pose_impl.hpp, instantiated for
+// double in the .cpp. A CarTpl<Dual> with a derivative seeded on a design
+// number gives every value of the pose with its exact derivative.
 
-VehicleState design_state(const Car& car);
+template <typename T>
+struct VehicleStateTpl {
+  std::array<AxleStateTpl<T>, 2> axle;  // front, rear (absent: unused)
+};
+using VehicleState = VehicleStateTpl<double>;
+
+template <typename T>
+VehicleStateTpl<T> design_state(const CarTpl<T>& car);
 
 // The axle's mean wheel travel for the inputs.
-double axle_mean_travel(const Car& car, Axle a, const VehicleInputs& in);
+template <typename T>
+T axle_mean_travel(const CarTpl<T>& car, Axle a, const VehicleInputs& in);
 
 // From the solved `state` (the warm start) to `in`. UnreachableError when a
 // wheel cannot get there.
-void solve_pose(const Car& car, const VehicleInputs& in, VehicleState& state);
+template <typename T>
+void solve_pose(const CarTpl<T>& car, const VehicleInputs& in, VehicleStateTpl<T>& state);
 
-struct CornerValues {
-  Target<double> target;          // the corner's own travel and rack
-  Characteristics<double> c;      // as `kingpin sweep` reports them
-  int iterations = 0;             // corner Newton iterations for this pose
-  double camber_ground_deg = 0.0; // camber relative to the ground
+template <typename T>
+struct CornerValuesTpl {
+  Target<T> target;              // the corner's own travel and rack
+  Characteristics<T> c;          // as `kingpin sweep` reports them
+  int iterations = 0;            // corner Newton iterations for this pose
+  T camber_ground_deg = T(0);    // camber relative to the ground
 };
+using CornerValues = CornerValuesTpl<double>;
 
-struct AxleValues {
-  std::optional<double> rc_height_mm;
-  std::optional<double> rc_lateral_mm;
-  std::optional<double> track_mm;
-  std::optional<double> ackermann_pct;    // front only
-  std::optional<double> anti_brake_pct;   // anti-dive (front), anti-lift (rear)
-  std::optional<double> anti_drive_pct;   // anti-lift (front), anti-squat (rear)
+template <typename T>
+struct AxleValuesTpl {
+  std::optional<T> rc_height_mm;
+  std::optional<T> rc_lateral_mm;
+  std::optional<T> track_mm;
+  std::optional<T> ackermann_pct;    // front only
+  std::optional<T> anti_brake_pct;   // anti-dive (front), anti-lift (rear)
+  std::optional<T> anti_drive_pct;   // anti-lift (front), anti-squat (rear)
 };
+using AxleValues = AxleValuesTpl<double>;
 
-struct VehicleRow {
+template <typename T>
+struct VehicleRowTpl {
   int step = 0;
   VehicleInputs in;
-  std::optional<double> steering_wheel_deg;  // with [vehicle] rack_ratio
-  std::array<std::optional<CornerValues>, 4> corner;  // FL, FR, RL, RR
-  std::array<AxleValues, 2> axle;                     // front, rear
+  std::optional<T> steering_wheel_deg;  // with [vehicle] rack_ratio
+  std::array<std::optional<CornerValuesTpl<T>>, 4> corner;  // FL, FR, RL, RR
+  std::array<AxleValuesTpl<T>, 2> axle;                     // front, rear
 };
+using VehicleRow = VehicleRowTpl<double>;
 
 // Everything reported of the pose `state` solved for `in`.
-VehicleRow evaluate(const Car& car, int step, const VehicleInputs& in, const VehicleState& state);
+template <typename T>
+VehicleRowTpl<T> evaluate(const CarTpl<T>& car, int step, const VehicleInputs& in, const VehicleStateTpl<T>& state);
 
 }  // namespace kingpin::host

@@ -21,32 +21,41 @@
 
 namespace kingpin::host {
 
-// The ground's unit normal and forward axis in a corner's frame.
-struct CornerGround {
-  Vec3<double> normal;
-  Vec3<double> forward;
-};
+// Templated on the car's number type (vehicle/car.hpp): the definitions are
+// in wheel_on_ground_impl.hpp, instantiated for double in the .cpp.
 
-CornerGround corner_ground(const CornerModel& m, const GroundFrame& ground);
+// The ground's unit normal and forward axis in a corner's frame.
+template <typename T>
+struct CornerGroundTpl {
+  Vec3<T> normal;
+  Vec3<T> forward;
+};
+using CornerGround = CornerGroundTpl<double>;
+
+template <typename T>
+CornerGroundTpl<T> corner_ground(const CornerModelTpl<T>& m, const GroundFrameTpl<T>& ground);
 
 // The contact patch (corner frame) of pose p on a ground of corner-frame
 // normal `up`.
-Vec3<double> ground_contact_point(const Linkage<double>& k, const Pose<double>& p, const Vec3<double>& up);
+template <typename T>
+Vec3<T> ground_contact_point(const Linkage<T>& k, const Pose<T>& p, const Vec3<T>& up);
 
 // A contact patch's height along the body-frame normal n, its design
 // offset from the ground taken off (what must be equal across an axle).
-double ground_height(const CornerModel& m, const Vec3<double>& contact_point, const Vec3<double>& n);
+template <typename T>
+T ground_height(const CornerModelTpl<T>& m, const Vec3<T>& contact_point, const Vec3<T>& n);
 
 // d(height)/d(travel) at pose p, rack fixed, exact (kinematics/travel_rate.hpp):
 //   n.dWC + R (n.s)(n.ds) / q
 // (the patch slides round the wheel, but only along the ground, so its
 // height moves as the wheel's lowest point does). False where the linkage
 // locks.
-bool ground_height_rate(const Linkage<double>& k, const Pose<double>& p, double rack,
-                        const Vec3<double>& up, double& rate);
+template <typename T>
+bool ground_height_rate(const Linkage<T>& k, const Pose<T>& p, const T& rack, const Vec3<T>& up, T& rate);
 
 // The corner's characteristics at pose p on the ground `g`.
-Characteristics<double> ground_characteristics(const Linkage<double>& k, const Pose<double>& p,
-                                               const Target<double>& t, const CornerGround& g);
+template <typename T>
+Characteristics<T> ground_characteristics(const Linkage<T>& k, const Pose<T>& p, const Target<T>& t,
+                                          const CornerGroundTpl<T>& g);
 
 }  // namespace kingpin::host
