@@ -1,7 +1,8 @@
 #include "bridge/bridge.hpp"
 
 #include <algorithm>
-#include <cstdio>
+
+#include "common/printf_string.hpp"
 
 namespace kingpin::host {
 
@@ -131,8 +132,7 @@ const BridgeStats& Bridge::stats() {
 
 std::string Bridge::summary_line() {
   const BridgeStats& s = stats();
-  char line[256];
-  std::snprintf(line, sizeof line,
+  return printf_string(
                 "frames in %llu (used %llu, rejected %llu), dropped by the kernel %llu, out %llu, "
                 "send errors %llu; latency p50 %llu us, p99 %llu us, max %llu us; %llu turns",
                 static_cast<unsigned long long>(s.rx), static_cast<unsigned long long>(s.used),
@@ -143,7 +143,6 @@ std::string Bridge::summary_line() {
                 static_cast<unsigned long long>(s.latency.percentile(0.99)),
                 static_cast<unsigned long long>(s.latency.max()),
                 static_cast<unsigned long long>(s.turns));
-  return line;
 }
 
 void Bridge::write_json(std::ostream& out) {

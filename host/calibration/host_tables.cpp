@@ -5,6 +5,7 @@
 
 #include "common/fixed_convert.hpp"
 #include "common/input_error.hpp"
+#include "common/printf_string.hpp"
 #include "common/unreachable_error.hpp"
 #include "module/configure.hpp"
 #include "tables/build_tables.hpp"
@@ -19,11 +20,9 @@ bool is_length(int q) { return tables::is_length(tables::quantity_at(q)); }
 double budget(int q) { return to_double(tables::budget_of(tables::quantity_at(q))); }
 
 std::string worst_of(int q, double error, double travel, double rack, const char* check) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "%s off by %.2e %s (budget %g %s) at travel %.2f mm, rack %.2f mm (%s)",
+  return printf_string("%s off by %.2e %s (budget %g %s) at travel %.2f mm, rack %.2f mm (%s)",
                 kNames[q], error, is_length(q) ? "mm" : "deg", budget(q), is_length(q) ? "mm" : "deg",
                 travel, rack, check);
-  return buf;
 }
 
 }  // namespace
@@ -58,9 +57,8 @@ CornerTablesReport configure_corner_tables(const CornerDesign& g, const Linkage<
   const tables::Domain d = table_domain(g);
   r.configured = module::configure(to_fixed(g.geometry), d, *r.tables);
   const tables::BuildResult& b = r.configured.build;
-  char where[96];
-  std::snprintf(where, sizeof where, "travel %.2f mm, rack %.2f mm", to_double(b.travel),
-                to_double(b.rack));
+  const std::string where =
+      printf_string("travel %.2f mm, rack %.2f mm", to_double(b.travel), to_double(b.rack));
   switch (r.configured.status) {
     case module::ConfigureStatus::ok:
     case module::ConfigureStatus::over_budget:

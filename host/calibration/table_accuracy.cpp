@@ -7,6 +7,7 @@
 #include "kinematics/characteristics.hpp"
 #include "kinematics/solver.hpp"
 #include "common/math_double.hpp"
+#include "common/printf_string.hpp"
 #include "common/unreachable_error.hpp"
 
 namespace kingpin::host {
@@ -38,10 +39,8 @@ void note(TableAccuracy& acc, const tables::Estimate& e, const double (&exact)[t
 void march_or_throw(const Linkage<double>& k, Pose<double>& pose, const Target<double>& from,
                     const Target<double>& to) {
   if (march(k, pose, from, to).status != SolveStatus::ok) {
-    char buf[120];
-    std::snprintf(buf, sizeof buf, "tables: the accuracy check cannot solve travel %.3f mm, rack %.3f mm",
-                  to.travel, to.rack);
-    throw UnreachableError(buf);
+    throw UnreachableError(printf_string("tables: the accuracy check cannot solve travel %.3f mm, rack %.3f mm",
+                  to.travel, to.rack));
   }
 }
 

@@ -7,7 +7,7 @@
 namespace kingpin::host {
 namespace {
 
-constexpr uint64_t kTickUs = can::kSensorCycleMs * 1000u;
+constexpr uint64_t kTickUs = uint64_t{can::kSensorCycleMs} * 1000u;
 
 std::string value_text(const can::CanFrame& f, const can::SignalSpec& s) {
   const int32_t raw = can::get_signed(f.data, s.start, s.length);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "can/messages.hpp"
+#include "common/printf_string.hpp"
 
 namespace kingpin::host {
 
@@ -23,9 +24,7 @@ view::Figure replay_figure(ScratchDir& dir, const std::string& title, uint64_t s
       const ReplayDecoded v = decode_replay_row(r);
       if (!v.valid) continue;
       const double t = static_cast<double>(r.time_us - start_us) * 1e-6;
-      char line[96];
-      std::snprintf(line, sizeof line, "%.6f %.3f %.3f\n", t, v.camber_deg, v.toe_deg);
-      out[r.corner] << line;
+      out[r.corner] << printf_string("%.6f %.3f %.3f\n", t, v.camber_deg, v.toe_deg);
       ++points[r.corner];
     }
     for (int c = 0; c < can::kCorners; ++c) {

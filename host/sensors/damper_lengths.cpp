@@ -5,6 +5,7 @@
 
 #include "can/messages.hpp"
 #include "common/input_error.hpp"
+#include "common/printf_string.hpp"
 #include "kinematics/characteristics.hpp"
 #include "kinematics/solver.hpp"
 
@@ -50,8 +51,7 @@ void DamperLengths::convert(SensorCycle& cycle) {
     double rack = 0.0;
     if (c->steered && rack_raw != can::kNotAvailable) rack = (right ? -rack_raw : rack_raw) * 0.01;
     const Target<double> to = {raw * 0.01, rack};
-    char when[160];
-    std::snprintf(when, sizeof when, "%s at t = %.6f s (travel %.2f mm, rack %.2f mm)", kSlotNames[slot],
+    const std::string when = printf_string("%s at t = %.6f s (travel %.2f mm, rack %.2f mm)", kSlotNames[slot],
                   static_cast<double>(cycle.time_us) * 1e-6, to.travel, to.rack);
     Pose<double> p = c->pose;
     if (march(c->linkage, p, c->at, to).status != SolveStatus::ok)

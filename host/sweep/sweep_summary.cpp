@@ -6,6 +6,7 @@
 
 #include "common/column_ranges.hpp"
 #include "common/format_fixed.hpp"
+#include "common/printf_string.hpp"
 #include "model/column_label.hpp"
 #include "kinematics/characteristics.hpp"
 
@@ -106,11 +107,9 @@ void SweepSummary::add(const SweepRecord& r) {
 
 void SweepSummary::write(std::ostream& out, const DesignPoint& design) const {
   if (rows_ == 0) return;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-26s %12s %14s %14s %12s %12s\n", "characteristic",
-                "at design", design.has_travel ? "per mm travel" : "",
-                design.has_rack ? "per mm rack" : "", "min", "max");
-  out << line;
+  out << printf_string("%-26s %12s %14s %14s %12s %12s\n", "characteristic", "at design",
+                       design.has_travel ? "per mm travel" : "", design.has_rack ? "per mm rack" : "",
+                       "min", "max");
   for (const Column id : kQuantities) {
     const ColumnInfo& qty = info(id);
     const size_t col = index_of(id);
@@ -132,17 +131,16 @@ void SweepSummary::write(std::ostream& out, const DesignPoint& design) const {
         << " " << range << '\n';
   }
   if (solver_rows_) {
-    std::snprintf(line, sizeof line,
+    out << printf_string(
                   "%zu poses; solver: at most %.0f iterations per pose, worst residual %.2e mm; "
                   "gradients by central difference of +-%g mm at design\n",
                   rows_, worst_iterations_, worst_residual_, kGradientStep);
   } else {
-    std::snprintf(line, sizeof line,
+    out << printf_string(
                   "%zu poses, estimated from the tables; gradients by central difference of "
                   "+-%g mm at design\n",
                   rows_, kGradientStep);
   }
-  out << line;
 }
 
 }  // namespace kingpin::host

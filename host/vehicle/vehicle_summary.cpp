@@ -5,6 +5,7 @@
 
 #include "common/central_difference.hpp"
 #include "common/format_fixed.hpp"
+#include "common/printf_string.hpp"
 #include "model/column_label.hpp"
 
 namespace kingpin::host {
@@ -93,12 +94,10 @@ void VehicleSummary::write(std::ostream& out, const Car& car, const VehicleDesig
       if (has_column(a, c))
         row(std::string(a == Axle::front ? "front " : "rear ") + summary_label(c), VehicleColumn::axle(a, c.id));
   }
-  char line[256];
-  std::snprintf(line, sizeof line,
+  out << printf_string(
                 "%zu poses; wheels: at most %d corner iterations per pose, worst residual %.2e mm; "
                 "gradients by central difference of +-%g (mm or deg) at design\n",
                 rows_, worst_iterations_, worst_residual_, kGradientStep);
-  out << line;
 }
 
 }  // namespace kingpin::host

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "common/input_error.hpp"
+#include "common/printf_string.hpp"
 
 namespace kingpin::host {
 namespace {
@@ -23,8 +24,7 @@ struct Axis {
 void check_body_angle(const std::optional<Range>& r, const char* option, const char* what) {
   if (!r) return;
   if (std::fabs(r->from) <= kMaxBodyAngleDeg && std::fabs(r->to) <= kMaxBodyAngleDeg) return;
-  char got[64];
-  std::snprintf(got, sizeof got, "%.10g:%.10g", r->from, r->to);
+  const std::string got = printf_string("%.10g:%.10g", r->from, r->to);
   throw InputError(std::string(option) + ": must lie within -45..45 deg (body " + what +
                    " relative to the ground), got " + got);
 }
