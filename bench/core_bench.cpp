@@ -5,12 +5,12 @@
 
 #include <memory>
 
-#include "fixed/fixed_math.hpp"
-#include "common/fixed_convert.hpp"
-#include "model/geometry_file.hpp"
 #include "calibration/host_tables.hpp"
+#include "common/fixed_convert.hpp"
+#include "fixed/fixed_math.hpp"
 #include "kinematics/make_linkage.hpp"
 #include "kinematics/solver.hpp"
+#include "model/geometry_file.hpp"
 #include "module/configure.hpp"
 #include "tables/corner_tables.hpp"
 
@@ -36,10 +36,12 @@ const kingpin::Linkage<Fixed>& linkage() {
 // One table estimate: the module's per-frame computation.
 void BM_TableEstimate(benchmark::State& state) {
   static const std::unique_ptr<kingpin::tables::CornerTables> t =
-      kingpin::host::build_corner_tables(file().design, kingpin::host::build_linkage(file()), file().source);
+      kingpin::host::build_corner_tables(file().design, kingpin::host::build_linkage(file()),
+                                         file().source);
   int64_t i = 0;
   for (auto _ : state) {
-    const Fixed travel = Fixed::from_raw((i * 1000003) % (int64_t{120} << 24) - (int64_t{60} << 24));
+    const Fixed travel =
+        Fixed::from_raw((i * 1000003) % (int64_t{120} << 24) - (int64_t{60} << 24));
     const Fixed rack = Fixed::from_raw((i * 7919) % (int64_t{40} << 24) - (int64_t{20} << 24));
     benchmark::DoNotOptimize(kingpin::tables::estimate(*t, travel, rack));
     ++i;

@@ -31,7 +31,8 @@ const DbcFile& project_dbc() {
 std::string contract_log(int frames) {
   std::vector<uint32_t> ids;
   for (int i = 0; i < kingpin::can::kMessageCount; ++i)
-    for (uint32_t c = 0; c < kingpin::can::kMessages[i].count; ++c) ids.push_back(kingpin::can::kMessages[i].id + c);
+    for (uint32_t c = 0; c < kingpin::can::kMessages[i].count; ++c)
+      ids.push_back(kingpin::can::kMessages[i].id + c);
   std::string log;
   uint64_t x = 88172645463325252ull;
   for (int k = 0; k < frames; ++k) {
@@ -43,7 +44,8 @@ std::string contract_log(int frames) {
       b = static_cast<uint8_t>(x);
     }
     kingpin::can::e2e_protect(f, static_cast<uint8_t>(static_cast<size_t>(k) / ids.size() % 16));
-    log += kingpin::host::format_log_line(1700000000000000ull + static_cast<uint64_t>(k) * 1000u, "vcan0", f);
+    log += kingpin::host::format_log_line(1700000000000000ull + static_cast<uint64_t>(k) * 1000u,
+                                          "vcan0", f);
     log += '\n';
   }
   return log;
@@ -71,8 +73,8 @@ void BM_DecodeStream(benchmark::State& state) {
     benchmark::DoNotOptimize(rows.data());
   }
   state.SetItemsProcessed(state.iterations() * frames);
-  state.counters["frames/s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * frames, benchmark::Counter::kIsRate);
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * frames,
+                                                  benchmark::Counter::kIsRate);
   state.counters["CSV MB/s"] =
       benchmark::Counter(static_cast<double>(bytes_out) / 1e6, benchmark::Counter::kIsRate);
 }
@@ -88,8 +90,8 @@ void BM_ReadLog(benchmark::State& state) {
     kingpin::host::LogFrame f;
     while (reader.next(f)) benchmark::DoNotOptimize(f.frame.data);
   }
-  state.counters["frames/s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * frames, benchmark::Counter::kIsRate);
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * frames,
+                                                  benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ReadLog)->Arg(100000)->Unit(benchmark::kMillisecond);
 
@@ -116,11 +118,17 @@ void BM_ParseUnterminatedComment(benchmark::State& state) {
   }
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_ParseUnterminatedComment)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_ParseUnterminatedComment)
+    ->Arg(10000)
+    ->Arg(40000)
+    ->Arg(160000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity();
 
 // A BO_ line of N characters (30,000 overflowed std::regex's stack).
 void BM_ParseLongLine(benchmark::State& state) {
-  const std::string dbc = "BO_ 288 M: 8 " + std::string(static_cast<size_t>(state.range(0)), 'S') + "\n";
+  const std::string dbc =
+      "BO_ 288 M: 8 " + std::string(static_cast<size_t>(state.range(0)), 'S') + "\n";
   for (auto _ : state) benchmark::DoNotOptimize(kingpin::host::parse_dbc(dbc, "t.dbc"));
   state.SetComplexityN(state.range(0));
 }
@@ -132,9 +140,11 @@ BENCHMARK(BM_ParseLongLine)->Arg(30000)->Arg(300000)->Unit(benchmark::kMicroseco
 // by count in tests/unit/dbc_scaling_test.cpp.
 std::string multiplexor_chain(int64_t n) {
   std::string dbc = "VERSION \"\"\nBU_: A\nBO_ 288 M: 8 A\n";
-  for (int64_t k = n - 1; k >= 1; --k) dbc += " SG_ S" + std::to_string(k) + " m1M : 0|1@1+ (1,0) [0|1] \"\" A\n";
+  for (int64_t k = n - 1; k >= 1; --k)
+    dbc += " SG_ S" + std::to_string(k) + " m1M : 0|1@1+ (1,0) [0|1] \"\" A\n";
   dbc += " SG_ S0 M : 0|1@1+ (1,0) [0|1] \"\" A\n";
-  for (int64_t k = 1; k < n; ++k) dbc += "SG_MUL_VAL_ 288 S" + std::to_string(k) + " S" + std::to_string(k - 1) + " 1-1;\n";
+  for (int64_t k = 1; k < n; ++k)
+    dbc += "SG_MUL_VAL_ 288 S" + std::to_string(k) + " S" + std::to_string(k - 1) + " 1-1;\n";
   return dbc;
 }
 
@@ -147,15 +157,23 @@ void BM_ChainedMultiplexors(benchmark::State& state) {
   }
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_ChainedMultiplexors)->Arg(500)->Arg(1000)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_ChainedMultiplexors)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(8000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity();
 
 // One message of N signals, each with a VAL_ table (40,000 took 3.7 s: a
 // linear duplicate check per signal), read and planned for decoding.
 void BM_ManySignals(benchmark::State& state) {
   std::string dbc = "VERSION \"\"\nBU_: A\nBO_ 288 M: 8 A\n";
   for (int64_t k = 0; k < state.range(0); ++k)
-    dbc += " SG_ S" + std::to_string(k) + " : " + std::to_string(k % 64) + "|1@1+ (1,0) [0|1] \"\" A\n";
-  for (int64_t k = 0; k < state.range(0); ++k) dbc += "VAL_ 288 S" + std::to_string(k) + " 1 \"On\" 0 \"Off\" ;\n";
+    dbc += " SG_ S" + std::to_string(k) + " : " + std::to_string(k % 64) +
+           "|1@1+ (1,0) [0|1] \"\" A\n";
+  for (int64_t k = 0; k < state.range(0); ++k)
+    dbc += "VAL_ 288 S" + std::to_string(k) + " 1 \"On\" 0 \"Off\" ;\n";
   for (auto _ : state) {
     const DbcFile file = kingpin::host::parse_dbc(dbc, "many.dbc");
     kingpin::host::FrameDecoder decoder(file);
@@ -163,7 +181,12 @@ void BM_ManySignals(benchmark::State& state) {
   }
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_ManySignals)->Arg(10000)->Arg(20000)->Arg(40000)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_ManySignals)
+    ->Arg(10000)
+    ->Arg(20000)
+    ->Arg(40000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity();
 
 }  // namespace
 BENCHMARK_MAIN();

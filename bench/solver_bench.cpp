@@ -3,9 +3,9 @@
 // "poses/s" counts fully solved poses with every characteristic.
 #include <benchmark/benchmark.h>
 
-#include "model/geometry_file.hpp"
 #include "kinematics/characteristics.hpp"
 #include "kinematics/solver.hpp"
+#include "model/geometry_file.hpp"
 #include "sweep/sweep.hpp"
 
 namespace {
@@ -39,10 +39,13 @@ void BM_SweepRow(benchmark::State& state) {
     benchmark::DoNotOptimize(report);
     benchmark::DoNotOptimize(kingpin::characteristics(k, pose, at));
   }
-  state.counters["poses/s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                 benchmark::Counter::kIsRate);
+  state.counters["poses/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SweepRow)->ArgNames({"travel_step_x10", "rack_step_x10"})->Args({12, 0})->Args({12, 4});
+BENCHMARK(BM_SweepRow)
+    ->ArgNames({"travel_step_x10", "rack_step_x10"})
+    ->Args({12, 0})
+    ->Args({12, 4});
 
 // A cold pose: march from design to (travel 60, rack 20), the far corner of
 // the domain (30 sub-steps), then all characteristics.
@@ -55,8 +58,8 @@ void BM_ColdPoseFarCorner(benchmark::State& state) {
     benchmark::DoNotOptimize(kingpin::march(k, pose, design, far));
     benchmark::DoNotOptimize(kingpin::characteristics(k, pose, far));
   }
-  state.counters["poses/s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                 benchmark::Counter::kIsRate);
+  state.counters["poses/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ColdPoseFarCorner);
 

@@ -12,7 +12,8 @@
 namespace {
 
 const kingpin::host::Car& fs_car() {
-  static const kingpin::host::Car car = kingpin::host::load_car(KINGPIN_SOURCE_DIR "/examples/fs_car.toml");
+  static const kingpin::host::Car car =
+      kingpin::host::load_car(KINGPIN_SOURCE_DIR "/examples/fs_car.toml");
   return car;
 }
 
@@ -20,7 +21,8 @@ void BM_RollSweep101(benchmark::State& state) {
   kingpin::host::VehicleRequest q;
   q.roll = kingpin::host::Range{-3.0, 3.0};
   q.steps = 100;
-  for (auto _ : state) benchmark::DoNotOptimize(kingpin::host::records_of(kingpin::host::run_vehicle(fs_car(), q)));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(kingpin::host::records_of(kingpin::host::run_vehicle(fs_car(), q)));
   state.counters["poses/s"] = benchmark::Counter(101.0 * static_cast<double>(state.iterations()),
                                                  benchmark::Counter::kIsRate);
 }

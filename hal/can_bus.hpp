@@ -13,11 +13,11 @@ namespace kingpin::hal {
 
 // A frame as it came off the bus.
 struct RxFrame {
-  can::CanFrame frame;   // id without flags; dlc as received (0..8)
-  bool extended;         // 29-bit identifier
-  bool remote;           // RTR
-  bool error;            // a CAN error frame (id holds the error class)
-  uint64_t kernel_ts_us; // kernel receive time, CLOCK_REALTIME microseconds (0: none)
+  can::CanFrame frame;    // id without flags; dlc as received (0..8)
+  bool extended;          // 29-bit identifier
+  bool remote;            // RTR
+  bool error;             // a CAN error frame (id holds the error class)
+  uint64_t kernel_ts_us;  // kernel receive time, CLOCK_REALTIME microseconds (0: none)
 };
 
 enum class BusStatus {

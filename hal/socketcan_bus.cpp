@@ -32,7 +32,8 @@ SocketCanBus::SocketCanBus(std::string interface, std::vector<IdFilter> filters,
     throw std::runtime_error(std::string("cannot open a CAN_RAW socket (") + std::strerror(errno) +
                              "): no SocketCAN in this kernel? (modprobe can-raw)");
   ::close(probe);
-  if (interface_.size() >= IFNAMSIZ) throw std::runtime_error(interface_ + ": interface name too long");
+  if (interface_.size() >= IFNAMSIZ)
+    throw std::runtime_error(interface_ + ": interface name too long");
   open();
 }
 
@@ -130,7 +131,8 @@ RxBatch SocketCanBus::receive(RxFrame* out, size_t max) {
       if (c->cmsg_type == SO_TIMESTAMP) {
         timeval tv{};
         std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
-        rx.kernel_ts_us = static_cast<uint64_t>(tv.tv_sec) * 1000000u + static_cast<uint64_t>(tv.tv_usec);
+        rx.kernel_ts_us =
+            static_cast<uint64_t>(tv.tv_sec) * 1000000u + static_cast<uint64_t>(tv.tv_usec);
       } else if (c->cmsg_type == SO_RXQ_OVFL) {
         uint32_t dropped = 0;
         std::memcpy(&dropped, CMSG_DATA(c), sizeof dropped);

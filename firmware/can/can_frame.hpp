@@ -7,8 +7,8 @@
 namespace kingpin::can {
 
 struct CanFrame {
-  uint32_t id;      // 11-bit standard identifier (flags are the HAL's business)
-  uint8_t dlc;      // 0..8 data bytes; anything larger is rejected
+  uint32_t id;  // 11-bit standard identifier (flags are the HAL's business)
+  uint8_t dlc;  // 0..8 data bytes; anything larger is rejected
   uint8_t data[8];
 };
 

@@ -17,7 +17,8 @@ constexpr uint8_t kCrc8XorOut = 0xFFu;
 // entry b of the table.
 constexpr uint8_t crc8_table_entry(unsigned b) {
   unsigned crc = b;
-  for (int bit = 0; bit < 8; ++bit) crc = ((crc & 0x80u) != 0 ? (crc << 1) ^ 0x1Du : crc << 1) & 0xFFu;
+  for (int bit = 0; bit < 8; ++bit)
+    crc = ((crc & 0x80u) != 0 ? (crc << 1) ^ 0x1Du : crc << 1) & 0xFFu;
   return static_cast<uint8_t>(crc);
 }
 
@@ -35,9 +36,7 @@ inline constexpr Crc8Table kCrc8Table = make_crc8_table();
 
 // One byte into the CRC register (no init, no xor-out): for CRCs over
 // bytes that are not contiguous in memory, such as the E2E ID bytes.
-constexpr uint8_t crc8_update(uint8_t crc, uint8_t byte) {
-  return kCrc8Table.entry[crc ^ byte];
-}
+constexpr uint8_t crc8_update(uint8_t crc, uint8_t byte) { return kCrc8Table.entry[crc ^ byte]; }
 
 uint8_t crc8_sae_j1850(const uint8_t* bytes, size_t count);
 

@@ -8,22 +8,20 @@
 
 namespace kingpin::can {
 
-
 namespace {
 using namespace signal;
 constexpr SignalSpec kRideHeightSignals[] = {kTravel, kSensorStatus, kCounter, kCrc};
 constexpr SignalSpec kRackSignals[] = {kRack, kSensorStatus, kCounter, kCrc};
-constexpr SignalSpec kAlignmentSignals[] = {kCamber, kToe,     kCaster,    kCounter, kValid,
-                                        kSensorFault, kClamped, kRackStale, kCrc};
+constexpr SignalSpec kAlignmentSignals[] = {kCamber,      kToe,     kCaster,    kCounter, kValid,
+                                            kSensorFault, kClamped, kRackStale, kCrc};
 constexpr SignalSpec kSteeringSignals[] = {kKpi, kScrub, kTrail, kCounter, kValid, kCrc};
 constexpr SignalSpec kRoadCamberSignals[] = {kRoadCamber, kCounter, kValid, kClamped, kCrc};
 constexpr SignalSpec kAttitudeSignals[] = {kRoll, kPitch, kWarp, kCounter, kValid, kClamped, kCrc};
-constexpr SignalSpec kStatusSignals[] = {kCrcErrors, kCounterErrors, kTimeouts, kDropped,
-                                     kGeometryId, kCounter,      kState,    kCrc};
-constexpr SignalSpec kConfigSignals[] = {kConfigFL,    kConfigFR,    kConfigRL,    kConfigRR,
-                                         kBudgetUseFL, kBudgetUseFR, kBudgetUseRL, kBudgetUseRR,
-                                         kCounter,     kDamperFL,    kDamperFR,    kDamperRL,
-                                         kDamperRR,    kCrc};
+constexpr SignalSpec kStatusSignals[] = {kCrcErrors,  kCounterErrors, kTimeouts, kDropped,
+                                         kGeometryId, kCounter,       kState,    kCrc};
+constexpr SignalSpec kConfigSignals[] = {
+    kConfigFL,    kConfigFR, kConfigRL, kConfigRR, kBudgetUseFL, kBudgetUseFR, kBudgetUseRL,
+    kBudgetUseRR, kCounter,  kDamperFL, kDamperFR, kDamperRL,    kDamperRR,    kCrc};
 
 template <typename T, size_t N>
 constexpr uint8_t count_of(const T (&)[N]) {
@@ -119,14 +117,19 @@ CanFrame protected_frame(uint32_t id, uint64_t payload, uint8_t counter) {
 }  // namespace
 
 const MessageSpec kMessages[] = {
-    {"RideHeight", kRideHeightId, 4, kSensorCycleMs, kRideHeightSignals, count_of(kRideHeightSignals)},
+    {"RideHeight", kRideHeightId, 4, kSensorCycleMs, kRideHeightSignals,
+     count_of(kRideHeightSignals)},
     {"RackPosition", kRackPositionId, 1, kSensorCycleMs, kRackSignals, count_of(kRackSignals)},
     {"Alignment", kAlignmentId, 4, 0, kAlignmentSignals, count_of(kAlignmentSignals)},
     {"SteeringAxis", kSteeringAxisId, 4, 0, kSteeringSignals, count_of(kSteeringSignals)},
-    {"RoadCamber", kRoadCamberId, 4, kRoadCycleMs, kRoadCamberSignals, count_of(kRoadCamberSignals)},
-    {"BodyAttitude", kBodyAttitudeId, 1, kRoadCycleMs, kAttitudeSignals, count_of(kAttitudeSignals)},
-    {"ModuleStatus", kModuleStatusId, 1, kModuleStatusCycleMs, kStatusSignals, count_of(kStatusSignals)},
-    {"ModuleConfig", kModuleConfigId, 1, kModuleStatusCycleMs, kConfigSignals, count_of(kConfigSignals)},
+    {"RoadCamber", kRoadCamberId, 4, kRoadCycleMs, kRoadCamberSignals,
+     count_of(kRoadCamberSignals)},
+    {"BodyAttitude", kBodyAttitudeId, 1, kRoadCycleMs, kAttitudeSignals,
+     count_of(kAttitudeSignals)},
+    {"ModuleStatus", kModuleStatusId, 1, kModuleStatusCycleMs, kStatusSignals,
+     count_of(kStatusSignals)},
+    {"ModuleConfig", kModuleConfigId, 1, kModuleStatusCycleMs, kConfigSignals,
+     count_of(kConfigSignals)},
 };
 const int kMessageCount = count_of(kMessages);
 const char* const kCornerNames[kCorners] = {"FL", "FR", "RL", "RR"};
@@ -141,8 +144,8 @@ int32_t to_raw(Fixed value, const SignalSpec& s) {
   uint64_t q = 0;
   bool huge = false;  // the quotient needs more than 64 bits
   if (s.factor_num == 1) {
-    const U128 r = fixed::shift_right(fixed::add(n, static_cast<uint64_t>(kHalfStep)),
-                                      Fixed::kFractionBits);
+    const U128 r =
+        fixed::shift_right(fixed::add(n, static_cast<uint64_t>(kHalfStep)), Fixed::kFractionBits);
     q = r.lo;
     huge = r.hi != 0;
   } else {
@@ -178,7 +181,8 @@ Fixed from_raw(int32_t raw, const SignalSpec& s) {
   // Fixed when it does not fit.
   using fixed::U128;
   const uint64_t den2 = 2 * static_cast<uint64_t>(s.factor_den);
-  const U128 n = fixed::shift_left(m * static_cast<uint64_t>(s.factor_num), Fixed::kFractionBits + 1);
+  const U128 n =
+      fixed::shift_left(m * static_cast<uint64_t>(s.factor_num), Fixed::kFractionBits + 1);
   uint64_t rem = 0;
   bool huge = false;
   const uint64_t q = fixed::div_wide(fixed::add(n, den2 / 2), den2, rem, huge);
@@ -187,8 +191,8 @@ Fixed from_raw(int32_t raw, const SignalSpec& s) {
 }
 
 // RideHeight_xx and RackPosition share one layout.
-static_assert(kTravel.start == kRack.start && kTravel.length == kRack.length &&
-                  kTravel.is_signed && kRack.is_signed,
+static_assert(kTravel.start == kRack.start && kTravel.length == kRack.length && kTravel.is_signed &&
+                  kRack.is_signed,
               "Travel and Rack are read alike");
 
 SensorReading decode_sensor(const CanFrame& f) {
@@ -225,8 +229,8 @@ constexpr bool scales_as_camber(const SignalSpec& s) {
   return s.length == kCamber.length && s.is_signed && s.factor_num == kCamber.factor_num &&
          s.factor_den == kCamber.factor_den && !s.min_reserved;
 }
-static_assert(scales_as_camber(kRoadCamber) && scales_as_camber(kRoll) && scales_as_camber(kPitch) &&
-                  scales_as_camber(kWarp),
+static_assert(scales_as_camber(kRoadCamber) && scales_as_camber(kRoll) &&
+                  scales_as_camber(kPitch) && scales_as_camber(kWarp),
               "the road signals are encoded by raw_of<kCamber>");
 
 CanFrame encode_road_camber(Corner c, const RoadCamberOut& m, uint8_t counter) {

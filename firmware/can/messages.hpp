@@ -17,24 +17,24 @@ constexpr int kCorners = 4;
 
 constexpr uint32_t kRideHeightId = 0x120;  // + corner
 constexpr uint32_t kRackPositionId = 0x130;
-constexpr uint32_t kAlignmentId = 0x220;  // + corner
+constexpr uint32_t kAlignmentId = 0x220;     // + corner
 constexpr uint32_t kSteeringAxisId = 0x230;  // + corner
-constexpr uint32_t kRoadCamberId = 0x240;  // + corner
+constexpr uint32_t kRoadCamberId = 0x240;    // + corner
 constexpr uint32_t kBodyAttitudeId = 0x250;
 constexpr uint32_t kModuleStatusId = 0x2F0;
 constexpr uint32_t kModuleConfigId = 0x2F1;
 
 constexpr uint32_t kSensorCycleMs = 10;
 constexpr uint32_t kModuleStatusCycleMs = 100;
-constexpr uint32_t kRoadCycleMs = 10;  // RoadCamber_xx and BodyAttitude
+constexpr uint32_t kRoadCycleMs = 10;      // RoadCamber_xx and BodyAttitude
 constexpr int16_t kNotAvailable = -32768;  // raw 0x8000 of Travel and Rack
 constexpr uint8_t kStatusOk = 0;
 constexpr uint8_t kStatusNotAvailable = 255;
 
 struct SignalSpec {
   const char* name;
-  uint8_t start;      // little-endian start bit (LSB)
-  uint8_t length;     // bits
+  uint8_t start;   // little-endian start bit (LSB)
+  uint8_t length;  // bits
   bool is_signed;
   int32_t factor_num;  // physical = raw * factor_num / factor_den
   int32_t factor_den;
@@ -43,10 +43,10 @@ struct SignalSpec {
 };
 
 struct MessageSpec {
-  const char* name;     // per-corner messages get _FL, _FR, _RL, _RR
-  uint32_t id;          // first identifier
-  uint8_t count;        // 1, or 4 for per-corner messages (id + corner)
-  uint16_t cycle_ms;    // 0: event-driven
+  const char* name;   // per-corner messages get _FL, _FR, _RL, _RR
+  uint32_t id;        // first identifier
+  uint8_t count;      // 1, or 4 for per-corner messages (id + corner)
+  uint16_t cycle_ms;  // 0: event-driven
   const SignalSpec* signals;
   uint8_t signal_count;
 };
@@ -123,8 +123,8 @@ enum class ModuleState : uint8_t {
 enum class CornerConfig : uint8_t {
   not_configured = 0,  // no geometry given
   ok = 1,
-  over_budget = 2,     // its tables miss the accuracy budget: not used
-  refused = 3,         // its geometry or domain was refused: no tables
+  over_budget = 2,  // its tables miss the accuracy budget: not used
+  refused = 3,      // its geometry or domain was refused: no tables
 };
 
 struct ModuleConfigOut {

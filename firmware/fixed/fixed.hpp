@@ -31,9 +31,7 @@ class Fixed {
   static constexpr Fixed from_raw(int64_t raw) { return Fixed(raw < kMinRaw ? kMinRaw : raw); }
   static constexpr Fixed from_int(int n) { return Fixed(static_cast<int64_t>(n) * kOne); }
   // num/den rounded to nearest; den != 0.
-  static constexpr Fixed from_ratio(int num, int den) {
-    return from_int(num) / from_int(den);
-  }
+  static constexpr Fixed from_ratio(int num, int den) { return from_int(num) / from_int(den); }
   constexpr int64_t raw() const { return raw_; }
 
   // The small operators are always inlined: a 32-bit target would
@@ -129,8 +127,7 @@ class Fixed {
 
   // The signed value of magnitude m, saturated when it does not fit.
   static constexpr Fixed signed_result(bool too_big, uint64_t m, bool negative) {
-    if (too_big || m > static_cast<uint64_t>(kMaxRaw))
-      return Fixed(negative ? kMinRaw : kMaxRaw);
+    if (too_big || m > static_cast<uint64_t>(kMaxRaw)) return Fixed(negative ? kMinRaw : kMaxRaw);
     const int64_t v = static_cast<int64_t>(m);
     return Fixed(negative ? -v : v);
   }

@@ -13,20 +13,17 @@ namespace {
 // rest.
 constexpr int kCordicRotations = 31;
 constexpr int64_t kAtanTable[kCordicRotations] = {
-    905502432259640355LL, 534549298976576474LL, 282441168888798124LL,
-    143371547418228444LL, 71963988336308046LL, 36017075762092179LL,
-    18012932708689205LL, 9007016009513623LL, 4503576721087964LL,
-    2251796950380271LL, 1125899548928887LL, 562949908682076LL,
-    281474971118251LL, 140737487656277LL, 70368744090283LL,
-    35184372077909LL, 17592186043051LL, 8796093022037LL,
-    4398046511083LL, 2199023255549LL, 1099511627776LL,
-    549755813888LL, 274877906944LL, 137438953472LL,
-    68719476736LL, 34359738368LL, 17179869184LL,
-    8589934592LL, 4294967296LL, 2147483648LL,
-    1073741824LL,
+    905502432259640355LL, 534549298976576474LL, 282441168888798124LL, 143371547418228444LL,
+    71963988336308046LL,  36017075762092179LL,  18012932708689205LL,  9007016009513623LL,
+    4503576721087964LL,   2251796950380271LL,   1125899548928887LL,   562949908682076LL,
+    281474971118251LL,    140737487656277LL,    70368744090283LL,     35184372077909LL,
+    17592186043051LL,     8796093022037LL,      4398046511083LL,      2199023255549LL,
+    1099511627776LL,      549755813888LL,       274877906944LL,       137438953472LL,
+    68719476736LL,        34359738368LL,        17179869184LL,        8589934592LL,
+    4294967296LL,         2147483648LL,         1073741824LL,
 };
-constexpr int64_t kHalfPi = 1811004864519280711LL;          // pi/2 * 2^60
-constexpr uint64_t kDegPerRad = 8257192040480628450ULL;     // 180/pi * 2^57
+constexpr int64_t kHalfPi = 1811004864519280711LL;       // pi/2 * 2^60
+constexpr uint64_t kDegPerRad = 8257192040480628450ULL;  // 180/pi * 2^57
 
 // Arithmetic shift right, defined for negative values on every compiler
 // (floor division by 2^s).
@@ -89,11 +86,14 @@ Fixed atan2_deg(Fixed yf, Fixed xf) {
     x = asr(x, top - 60);
     y = asr(y, top - 60);
   }
-  for (int i = 0; i < 62 && magnitude(x) < (uint64_t{1} << 59) && magnitude(y) < (uint64_t{1} << 59); ++i) {
+  for (int i = 0;
+       i < 62 && magnitude(x) < (uint64_t{1} << 59) && magnitude(y) < (uint64_t{1} << 59); ++i) {
     x = static_cast<int64_t>(static_cast<uint64_t>(x) << 1);
     y = static_cast<int64_t>(static_cast<uint64_t>(y) << 1);
   }
-  for (int i = 0; i < 62 && (magnitude(x) >= (uint64_t{1} << 60) || magnitude(y) >= (uint64_t{1} << 60)); ++i) {
+  for (int i = 0;
+       i < 62 && (magnitude(x) >= (uint64_t{1} << 60) || magnitude(y) >= (uint64_t{1} << 60));
+       ++i) {
     x = asr(x, 1);
     y = asr(y, 1);
   }
@@ -134,9 +134,9 @@ Fixed asin_deg(Fixed s) {
   if (r > Fixed::kOne) r = Fixed::kOne;
   if (r < -Fixed::kOne) r = -Fixed::kOne;
   const uint64_t m = magnitude(r);
-  const uint64_t one_minus = (uint64_t{1} << 48) - m * m;  // (1 - s^2) * 2^48
+  const uint64_t one_minus = (uint64_t{1} << 48) - m * m;         // (1 - s^2) * 2^48
   const uint64_t cosine = isqrt_wide(shift_left(one_minus, 40));  // * 2^44
-  const int64_t sine = r * (int64_t{1} << 20);                     // * 2^44
+  const int64_t sine = r * (int64_t{1} << 20);                    // * 2^44
   return atan2_deg(Fixed::from_raw(sine), Fixed::from_raw(static_cast<int64_t>(cosine)));
 }
 
@@ -178,7 +178,8 @@ void sin_cos_deg(Fixed deg, Fixed& sine, Fixed& cosine) {
   const uint64_t x = (a * kRadPerDegQ32 + (uint64_t{1} << 25)) >> 26;  // rad, Q30
   const uint64_t x2 = mul_q30(x, x);
   sine = q30_to_fixed(mul_q30(x, nested(x2, kSinFactors)), deg.raw() < 0);
-  const uint64_t drop = (mul_q30(x2, nested(x2, kCosFactors)) + 1) >> 1;  // 1 - cos, may round past 1 at 90
+  const uint64_t drop =
+      (mul_q30(x2, nested(x2, kCosFactors)) + 1) >> 1;  // 1 - cos, may round past 1 at 90
   cosine = q30_to_fixed(drop >= kQ30 ? 0 : kQ30 - drop, false);
 }
 

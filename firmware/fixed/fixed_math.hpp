@@ -47,9 +47,9 @@ struct Math<fixed::Fixed> {
   // Positions move in 6e-8 mm quanta and a distance residual then in about
   // the same: 16 quanta (1e-6 mm) is a few times the floor.
   static constexpr F newton_tolerance() { return F::from_raw(16); }
-  static constexpr F singular_pivot() { return F::from_raw(17); }    // ~1e-6
-  static constexpr F parallel_sine() { return F::from_raw(1678); }   // ~1e-4
-  static constexpr F min_separation() { return F::from_raw(16777); } // ~1e-3 mm
+  static constexpr F singular_pivot() { return F::from_raw(17); }     // ~1e-6
+  static constexpr F parallel_sine() { return F::from_raw(1678); }    // ~1e-4
+  static constexpr F min_separation() { return F::from_raw(16777); }  // ~1e-3 mm
 };
 
 template <>

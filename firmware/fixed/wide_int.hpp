@@ -27,8 +27,7 @@ constexpr U128 mul_wide(uint64_t a, uint64_t b) {
   const uint64_t p10 = a1 * b0;
   const uint64_t p11 = a1 * b1;
   const uint64_t mid = (p00 >> 32) + (p01 & 0xFFFFFFFFu) + (p10 & 0xFFFFFFFFu);
-  return {p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32),
-          (mid << 32) | (p00 & 0xFFFFFFFFu)};
+  return {p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32), (mid << 32) | (p00 & 0xFFFFFFFFu)};
 }
 
 constexpr U128 add(U128 a, uint64_t b) {
@@ -37,9 +36,7 @@ constexpr U128 add(U128 a, uint64_t b) {
 }
 
 // a >> s for 0 < s < 64.
-constexpr U128 shift_right(U128 a, int s) {
-  return {a.hi >> s, (a.lo >> s) | (a.hi << (64 - s))};
-}
+constexpr U128 shift_right(U128 a, int s) { return {a.hi >> s, (a.lo >> s) | (a.hi << (64 - s))}; }
 
 // a << s for 0 < s < 64.
 constexpr U128 shift_left(uint64_t a, int s) { return {a >> (64 - s), a << s}; }

@@ -42,8 +42,7 @@ constexpr T atan2_rate(const T& y, const T& x, const T& dy, const T& dx) {
 }  // namespace detail
 
 template <typename T>
-inline AlignmentRate<T> alignment_rate(const Linkage<T>& k, const Pose<T>& p,
-                                       const Pose<T>& rate) {
+inline AlignmentRate<T> alignment_rate(const Linkage<T>& k, const Pose<T>& p, const Pose<T>& rate) {
   const T zero = Math<T>::from_int(0);
   const T one = Math<T>::from_int(1);
   const T deg = Math<T>::from_ratio(kDegPerRadNumerator, kDegPerRadDenominator);

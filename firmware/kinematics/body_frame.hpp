@@ -54,9 +54,8 @@ constexpr BodyBasis<T> body_basis(const BodyCoefficients<T>& c, const Vec3<T>& u
 // Coefficients of `offset` in the basis above. Returns false when u and v
 // are (nearly) parallel: sin^2 of their angle <= min_sin2.
 template <typename T>
-inline bool body_coefficients(const Vec3<T>& u, const Vec3<T>& v,
-                              const Vec3<T>& offset, const T& min_sin2,
-                              BodyCoefficients<T>& out,
+inline bool body_coefficients(const Vec3<T>& u, const Vec3<T>& v, const Vec3<T>& offset,
+                              const T& min_sin2, BodyCoefficients<T>& out,
                               BodyScale scale = BodyScale::unit) {
   const T one = Math<T>::from_int(1);
   const T length_u = Math<T>::sqrt(norm2(u));
@@ -99,8 +98,7 @@ inline bool body_coefficients(const Vec3<T>& u, const Vec3<T>& v,
 }
 
 template <typename T>
-constexpr Vec3<T> body_point(const BodyCoefficients<T>& c, const Vec3<T>& u,
-                             const Vec3<T>& v) {
+constexpr Vec3<T> body_point(const BodyCoefficients<T>& c, const Vec3<T>& u, const Vec3<T>& v) {
   const detail::BodyBasis<T> b = detail::body_basis(c, u, v);
   return c.along_u * b.u + c.along_v * b.v + c.along_w * b.w;
 }
@@ -108,8 +106,7 @@ constexpr Vec3<T> body_point(const BodyCoefficients<T>& c, const Vec3<T>& u,
 // body_point(c, u, v).y alone, from the same products (the same value, for
 // a third of the work): the wheel-centre height residual needs no more.
 template <typename T>
-constexpr T body_point_height(const BodyCoefficients<T>& c, const Vec3<T>& u,
-                              const Vec3<T>& v) {
+constexpr T body_point_height(const BodyCoefficients<T>& c, const Vec3<T>& u, const Vec3<T>& v) {
   const T bu_x = c.scale_u * u.x, bu_y = c.scale_u * u.y, bu_z = c.scale_u * u.z;
   const T bv_x = c.scale_v * v.x, bv_y = c.scale_v * v.y, bv_z = c.scale_v * v.z;
   const T bw_y = c.scale_w * (bu_z * bv_x - bu_x * bv_z);
@@ -119,9 +116,8 @@ constexpr T body_point_height(const BodyCoefficients<T>& c, const Vec3<T>& u,
 // The change of body_point() for a change du of u and dv of v (its
 // derivative, exact since body_point is bilinear in u and v at first order).
 template <typename T>
-constexpr Vec3<T> body_point_change(const BodyCoefficients<T>& c,
-                                    const Vec3<T>& u, const Vec3<T>& v,
-                                    const Vec3<T>& du, const Vec3<T>& dv) {
+constexpr Vec3<T> body_point_change(const BodyCoefficients<T>& c, const Vec3<T>& u,
+                                    const Vec3<T>& v, const Vec3<T>& du, const Vec3<T>& dv) {
   const Vec3<T> bu = c.scale_u * u;
   const Vec3<T> bv = c.scale_v * v;
   const Vec3<T> dbu = c.scale_u * du;
@@ -136,9 +132,8 @@ constexpr Vec3<T> body_point_change(const BodyCoefficients<T>& c,
 // bu = su u, bv = sv v the point is au bu + av bv + aw sw (bu x bv), and
 // (bu x bv).y = bu.z bv.x - bu.x bv.z.
 template <typename T>
-constexpr void body_point_height_gradient(const BodyCoefficients<T>& c,
-                                          const Vec3<T>& u, const Vec3<T>& v,
-                                          Vec3<T>& d_u, Vec3<T>& d_v) {
+constexpr void body_point_height_gradient(const BodyCoefficients<T>& c, const Vec3<T>& u,
+                                          const Vec3<T>& v, Vec3<T>& d_u, Vec3<T>& d_v) {
   const T zero = Math<T>::from_int(0);
   const T w = c.along_w * c.scale_w;
   const T bu_x = c.scale_u * u.x, bu_z = c.scale_u * u.z;

@@ -56,15 +56,15 @@ struct Characteristics : Alignment<T> {
   // centre plane x = -track/2, on the line from CP toward the front-view IC
   // (parallel to the arms when they are parallel)
   Optional2<T> roll_centre;
-  Optional2<T> side_view_ic;   // (z, y) in the plane x = CP_x
+  Optional2<T> side_view_ic;  // (z, y) in the plane x = CP_x
   // The arms' common direction, (x, y) in front view and (z, y) in side
   // view, where their lines are parallel (and so have no IC).
   Optional2<T> front_view_parallel;
   Optional2<T> side_view_parallel;
   ArmAngles<T> upper;
   ArmAngles<T> lower;
-  Optional2<T> motion_ratio;   // (d damper length / d travel, unused)
-  T residual_mm;               // worst constraint error of the pose
+  Optional2<T> motion_ratio;  // (d damper length / d travel, unused)
+  T residual_mm;              // worst constraint error of the pose
   // Scrub and trail along the steered wheel's own axes in the ground plane
   // (its heading s x Y and the outboard normal to it) rather than the
   // body's X and Z.
@@ -86,7 +86,8 @@ constexpr Vec3<T> damper_arm_point(const Linkage<T>& k, const Pose<T>& p) {
 // The damper's length at pose p (chassis mount to arm point), mm.
 template <typename T>
 inline T damper_length(const Linkage<T>& k, const Pose<T>& p) {
-  return Math<T>::sqrt(norm2(damper_arm_point(k, p) - k.geometry.points.at(PointId::damper_chassis)));
+  return Math<T>::sqrt(
+      norm2(damper_arm_point(k, p) - k.geometry.points.at(PointId::damper_chassis)));
 }
 
 // The damper length's change along a pose rate (pose_rates.hpp): the arm
@@ -111,8 +112,7 @@ inline T damper_rate(const Linkage<T>& k, const Pose<T>& p, const Pose<T>& rate)
 namespace detail {
 
 template <typename T>
-inline ArmAngles<T> arm_angles(const Vec3<T>& front, const Vec3<T>& rear,
-                               const Vec3<T>& joint) {
+inline ArmAngles<T> arm_angles(const Vec3<T>& front, const Vec3<T>& rear, const Vec3<T>& joint) {
   const Vec3<T> axis = front - rear;
   const Vec3<T> foot = rear + (dot(joint - rear, axis) / norm2(axis)) * axis;
   const Vec3<T> arm = joint - foot;
@@ -147,8 +147,8 @@ inline Vec3<T> unit_normal(const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& 
 }
 
 template <typename T>
-inline PlaneLine<T> plane_cut(const Vec3<T>& p0, const Vec3<T>& p1,
-                              const Vec3<T>& p2, Cut cut, const T& value) {
+inline PlaneLine<T> plane_cut(const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& p2, Cut cut,
+                              const T& value) {
   const Vec3<T> n = unit_normal(p0, p1, p2);
   const T d = dot(n, p0);
   if (cut == Cut::z) return {n.x, n.y, d - n.z * value};
@@ -159,12 +159,9 @@ template <typename T>
 inline Optional2<T> intersect(const PlaneLine<T>& l1, const PlaneLine<T>& l2) {
   const T zero = Math<T>::from_int(0);
   const T det = l1.na * l2.nb - l2.na * l1.nb;
-  const T scale = Math<T>::sqrt((l1.na * l1.na + l1.nb * l1.nb) *
-                                (l2.na * l2.na + l2.nb * l2.nb));
-  if (!(Math<T>::abs(det) > Math<T>::parallel_sine() * scale))
-    return {false, zero, zero};
-  return {true, (l1.e * l2.nb - l2.e * l1.nb) / det,
-          (l1.na * l2.e - l2.na * l1.e) / det};
+  const T scale = Math<T>::sqrt((l1.na * l1.na + l1.nb * l1.nb) * (l2.na * l2.na + l2.nb * l2.nb));
+  if (!(Math<T>::abs(det) > Math<T>::parallel_sine() * scale)) return {false, zero, zero};
+  return {true, (l1.e * l2.nb - l2.e * l1.nb) / det, (l1.na * l2.e - l2.na * l1.e) / det};
 }
 
 // The direction (a, b) of a plane-cut line, or absent when the cut is
@@ -193,8 +190,7 @@ inline T distance_error(const Vec3<T>& d, const T& length) {
 
 // d(damper length)/d(travel) from the pose's rate dx/dtravel = J^-1 e8.
 template <typename T>
-inline Optional2<T> motion_ratio(const Linkage<T>& k, const Pose<T>& p,
-                                 const T& rack) {
+inline Optional2<T> motion_ratio(const Linkage<T>& k, const Pose<T>& p, const T& rack) {
   const T zero = Math<T>::from_int(0);
   Pose<T> rate = {};
   if (!pose_rates(k, p, rack, rate)) return {false, zero, zero};
@@ -246,7 +242,8 @@ inline Characteristics<T> characteristics_at(const Linkage<T>& k, const Pose<T>&
   const detail::PlaneLine<T> upper_front_view =
       detail::plane_cut(h.at(PointId::upper_front), h.at(PointId::upper_rear), p.ubj, Cut::z, cp.z);
   c.front_view_ic = detail::intersect(
-      upper_front_view, detail::plane_cut(h.at(PointId::lower_front), h.at(PointId::lower_rear), p.lbj, Cut::z, cp.z));
+      upper_front_view, detail::plane_cut(h.at(PointId::lower_front), h.at(PointId::lower_rear),
+                                          p.lbj, Cut::z, cp.z));
   c.front_view_parallel = {false, zero, zero};
   if (!c.front_view_ic.present) c.front_view_parallel = detail::line_direction(upper_front_view);
   // The roll centre of a symmetric axle: where the line CP -> IC meets the
@@ -259,14 +256,15 @@ inline Characteristics<T> characteristics_at(const Linkage<T>& k, const Pose<T>&
       if (Math<T>::abs(run) > Math<T>::min_separation())
         c.roll_centre = {true, (c.front_view_ic.b - cp.y) * to_centre / run, zero};
     } else if (c.front_view_parallel.present) {
-      c.roll_centre = detail::height_along(c.front_view_parallel.a, c.front_view_parallel.b,
-                                           to_centre);
+      c.roll_centre =
+          detail::height_along(c.front_view_parallel.a, c.front_view_parallel.b, to_centre);
     }
   }
   const detail::PlaneLine<T> upper_side_view =
       detail::plane_cut(h.at(PointId::upper_front), h.at(PointId::upper_rear), p.ubj, Cut::x, cp.x);
   c.side_view_ic = detail::intersect(
-      upper_side_view, detail::plane_cut(h.at(PointId::lower_front), h.at(PointId::lower_rear), p.lbj, Cut::x, cp.x));
+      upper_side_view, detail::plane_cut(h.at(PointId::lower_front), h.at(PointId::lower_rear),
+                                         p.lbj, Cut::x, cp.x));
   c.side_view_parallel = {false, zero, zero};
   if (!c.side_view_ic.present) c.side_view_parallel = detail::line_direction(upper_side_view);
 
@@ -285,8 +283,7 @@ inline Characteristics<T> characteristics_at(const Linkage<T>& k, const Pose<T>&
 
   T worst = Math<T>::abs(c.wheel_centre.y - (h.at(kHeight.point).y + t.travel));
   for (int i = 0; i < kDistanceResiduals; ++i) {
-    const T e = detail::distance_error(detail::residual_vector(k, p, i, t.rack),
-                                       k.length[i]);
+    const T e = detail::distance_error(detail::residual_vector(k, p, i, t.rack), k.length[i]);
     if (e > worst) worst = e;
   }
   c.residual_mm = worst;
@@ -294,8 +291,7 @@ inline Characteristics<T> characteristics_at(const Linkage<T>& k, const Pose<T>&
 }
 
 template <typename T>
-inline Characteristics<T> characteristics(const Linkage<T>& k,
-                                          const Pose<T>& p,
+inline Characteristics<T> characteristics(const Linkage<T>& k, const Pose<T>& p,
                                           const Target<T>& t) {
   return characteristics_at(k, p, t, alignment(k, p));
 }

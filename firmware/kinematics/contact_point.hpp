@@ -15,8 +15,7 @@ namespace kingpin {
 
 // `spin` is the unit spin axis; valid while the wheel is not lying flat.
 template <typename T>
-inline Vec3<T> contact_point(const Vec3<T>& wheel_centre,
-                             const Vec3<T>& spin, const T& radius) {
+inline Vec3<T> contact_point(const Vec3<T>& wheel_centre, const Vec3<T>& spin, const T& radius) {
   const T one = Math<T>::from_int(1);
   const T sy = spin.y;
   const T scale = radius / Math<T>::sqrt(one - sy * sy);

@@ -36,9 +36,9 @@ enum class PointId : unsigned char {
 // damper (Body::damper_carrier resolves to one of them); the next issue's
 // rocker is a further carrier, solved after the corner from the arms' pose.
 enum class Body : unsigned char {
-  chassis,         // fixed
-  rack,            // the chassis point carried by the rack: + rack * rack_axis
-  upright,         // moves with the solved pose (UBJ, LBJ, TRO)
+  chassis,  // fixed
+  rack,     // the chassis point carried by the rack: + rack * rack_axis
+  upright,  // moves with the solved pose (UBJ, LBJ, TRO)
   upper_arm,
   lower_arm,
   damper_carrier,  // the body CornerGeometry::damper_carrier names
@@ -54,9 +54,9 @@ struct PointInfo {
   Body body;
 };
 
-constexpr int kPointCount = 11;      // every point of kPoints
-constexpr int kHardpointCount = 9;   // the linkage's: upper_front .. wheel_centre;
-                                     // the rest are the damper's
+constexpr int kPointCount = 11;     // every point of kPoints
+constexpr int kHardpointCount = 9;  // the linkage's: upper_front .. wheel_centre;
+                                    // the rest are the damper's
 constexpr PointInfo kPoints[kPointCount] = {
     {PointId::upper_front, "hardpoints", "upper_front", Body::chassis},
     {PointId::upper_rear, "hardpoints", "upper_rear", Body::chassis},
@@ -112,14 +112,14 @@ struct Hardpoints {
 template <typename T>
 struct CornerGeometry {
   Hardpoints<T> points;
-  Vec3<T> spin_axis;   // unit, pointing outboard, at the design position
-  T wheel_radius;      // mm, loaded radius: wheel centre to contact point
-  T static_toe_deg;    // toe at design, toe-in positive
-  Vec3<T> rack_axis;   // unit: the tie-rod inner's motion per mm of rack
+  Vec3<T> spin_axis;  // unit, pointing outboard, at the design position
+  T wheel_radius;     // mm, loaded radius: wheel centre to contact point
+  T static_toe_deg;   // toe at design, toe-in positive
+  Vec3<T> rack_axis;  // unit: the tie-rod inner's motion per mm of rack
   bool has_track;
-  T track;             // mm, contact-patch centre to centre
-  bool has_damper;     // damper_chassis, damper_arm_point and the carrier given
-  Body damper_carrier; // what carries damper_arm_point: Body::upper_arm or lower_arm
+  T track;              // mm, contact-patch centre to centre
+  bool has_damper;      // damper_chassis, damper_arm_point and the carrier given
+  Body damper_carrier;  // what carries damper_arm_point: Body::upper_arm or lower_arm
 };
 
 }  // namespace kingpin

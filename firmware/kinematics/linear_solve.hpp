@@ -34,7 +34,7 @@ template <typename T, size_t Size>
 constexpr bool lu_factor(LuFactors<T, Size>& f) {
   constexpr int N = static_cast<int>(Size);
   const T zero = Math<T>::from_int(0);
-  T (&a)[Size][Size] = f.lu;
+  T(&a)[Size][Size] = f.lu;
   for (int col = 0; col < N; ++col) {
     int pivot = col;
     for (int r = col + 1; r < N; ++r)
@@ -66,7 +66,7 @@ template <typename T, size_t Size>
 constexpr void lu_solve(const LuFactors<T, Size>& f, T (&b)[Size], T (&x)[Size]) {
   constexpr int N = static_cast<int>(Size);
   const T zero = Math<T>::from_int(0);
-  const T (&a)[Size][Size] = f.lu;
+  const T(&a)[Size][Size] = f.lu;
   for (int col = 0; col < N; ++col) {
     const int p = f.swap[col];
     if (p != col) {

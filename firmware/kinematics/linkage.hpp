@@ -27,8 +27,8 @@
 
 namespace kingpin {
 
-constexpr int kUnknowns = 9;         // UBJ, LBJ, TRO coordinates
-constexpr int kDistanceResiduals = 8;  // r0..r7
+constexpr int kUnknowns = 9;                         // UBJ, LBJ, TRO coordinates
+constexpr int kDistanceResiduals = 8;                // r0..r7
 constexpr int kHeightResidual = kDistanceResiduals;  // r8, the last
 
 // The solved points, in the order of their unknown blocks (x, y, z each).
@@ -77,28 +77,28 @@ struct Target {
 template <typename T>
 struct Linkage {
   CornerGeometry<T> geometry;
-  T length[kDistanceResiduals];       // design lengths, mm
-  T length_sq[kDistanceResiduals];    // length * length, mm^2
-  T inv_length[kDistanceResiduals];   // 1 / length
-  BodyCoefficients<T> wheel_centre;   // kHeight's point (WC) - LBJ in (UBJ-LBJ, TRO-LBJ, w)
-  BodyCoefficients<T> spin_axis;      // spin axis in the same basis
-  BodyCoefficients<T> damper_arm;     // arm point - pivot in the arm's basis
+  T length[kDistanceResiduals];      // design lengths, mm
+  T length_sq[kDistanceResiduals];   // length * length, mm^2
+  T inv_length[kDistanceResiduals];  // 1 / length
+  BodyCoefficients<T> wheel_centre;  // kHeight's point (WC) - LBJ in (UBJ-LBJ, TRO-LBJ, w)
+  BodyCoefficients<T> spin_axis;     // spin axis in the same basis
+  BodyCoefficients<T> damper_arm;    // arm point - pivot in the arm's basis
 };
 
 enum class GeometryFault : unsigned char {
   none,
-  coincident_points,       // point_a and point_b closer than min_separation
-  ball_joint_on_axis,      // point_a (a ball joint) on its pivot axis
-  upright_degenerate,      // UBJ, LBJ, TRO collinear
-  steering_axis_downward,  // UBJ not above LBJ
-  bad_wheel_radius,        // radius not positive
-  bad_rack_axis,           // rack axis not a unit vector
-  bad_spin_axis,           // spin axis not a unit vector
-  bad_track,               // track not positive
+  coincident_points,         // point_a and point_b closer than min_separation
+  ball_joint_on_axis,        // point_a (a ball joint) on its pivot axis
+  upright_degenerate,        // UBJ, LBJ, TRO collinear
+  steering_axis_downward,    // UBJ not above LBJ
+  bad_wheel_radius,          // radius not positive
+  bad_rack_axis,             // rack axis not a unit vector
+  bad_spin_axis,             // spin axis not a unit vector
+  bad_track,                 // track not positive
   contact_point_off_origin,  // design contact point not at the origin
-  design_locked,           // Jacobian singular at design: no motion possible
-  damper_degenerate,       // damper arm point on the pivot axis, or zero length
-  out_of_range,            // point_a has a coordinate beyond +-kMaxCoordinateMm (value)
+  design_locked,             // Jacobian singular at design: no motion possible
+  damper_degenerate,         // damper arm point on the pivot axis, or zero length
+  out_of_range,              // point_a has a coordinate beyond +-kMaxCoordinateMm (value)
 };
 
 template <typename T>
@@ -129,8 +129,7 @@ constexpr Vec3<T> spin_axis_of(const Linkage<T>& k, const Pose<T>& p) {
 namespace detail {
 
 template <typename T>
-constexpr T distance_residual(const Vec3<T>& d, const T& length_sq,
-                              const T& inv_length) {
+constexpr T distance_residual(const Vec3<T>& d, const T& length_sq, const T& inv_length) {
   return Half<T>::of((norm2(d) - length_sq) * inv_length);
 }
 
@@ -160,7 +159,8 @@ constexpr JoinTable make_joins() {
   JoinTable t = {};
   for (int i = 0; i < kDistanceResiduals; ++i) {
     const DistanceConstraint& c = kDistances[i];
-    t.of[i] = {static_cast<signed char>(block_of(c.first)), static_cast<signed char>(block_of(c.second)),
+    t.of[i] = {static_cast<signed char>(block_of(c.first)),
+               static_cast<signed char>(block_of(c.second)),
                kPoints[index_of(c.second)].body == Body::rack, c.second};
   }
   return t;
@@ -183,8 +183,7 @@ constexpr Vec3<T> fixed_end(const Linkage<T>& k, int residual, const T& rack) {
 
 // Vector from the second end to the first of residual i.
 template <typename T>
-constexpr Vec3<T> residual_vector(const Linkage<T>& k, const Pose<T>& p,
-                                  int i, const T& rack) {
+constexpr Vec3<T> residual_vector(const Linkage<T>& k, const Pose<T>& p, int i, const T& rack) {
   const Joins& j = joins(i);
   const Vec3<T>& a = block(p, j.first);
   return j.second == kFixed ? a - fixed_end(k, i, rack) : a - block(p, j.second);
@@ -194,13 +193,14 @@ constexpr Vec3<T> residual_vector(const Linkage<T>& k, const Pose<T>& p,
 
 // All nine residuals at pose p for target t.
 template <typename T>
-constexpr void residuals(const Linkage<T>& k, const Pose<T>& p,
-                         const Target<T>& t, T (&r)[kUnknowns]) {
+constexpr void residuals(const Linkage<T>& k, const Pose<T>& p, const Target<T>& t,
+                         T (&r)[kUnknowns]) {
   for (int i = 0; i < kDistanceResiduals; ++i) {
-    r[i] = detail::distance_residual(detail::residual_vector(k, p, i, t.rack),
-                                     k.length_sq[i], k.inv_length[i]);
+    r[i] = detail::distance_residual(detail::residual_vector(k, p, i, t.rack), k.length_sq[i],
+                                     k.inv_length[i]);
   }
-  const T wheel_centre_y = p.lbj.y + body_point_height(k.wheel_centre, p.ubj - p.lbj, p.tro - p.lbj);
+  const T wheel_centre_y =
+      p.lbj.y + body_point_height(k.wheel_centre, p.ubj - p.lbj, p.tro - p.lbj);
   r[kHeightResidual] = wheel_centre_y - (k.geometry.points.at(kHeight.point).y + t.travel);
 }
 

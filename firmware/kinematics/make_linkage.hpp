@@ -23,8 +23,7 @@ constexpr int kUnitTolerancePerMille = 1;
 namespace detail {
 
 template <typename T>
-constexpr GeometryCheck<T> fault(GeometryFault f, PointId a, PointId b,
-                                 const T& value) {
+constexpr GeometryCheck<T> fault(GeometryFault f, PointId a, PointId b, const T& value) {
   return {f, a, b, value};
 }
 
@@ -32,8 +31,7 @@ constexpr GeometryCheck<T> fault(GeometryFault f, PointId a, PointId b,
 // unit axis: crossing the raw axis would square a product of two lengths,
 // beyond Q39.24 for a large linkage.
 template <typename T>
-constexpr T distance_from_line(const Vec3<T>& p, const Vec3<T>& a,
-                               const Vec3<T>& b) {
+constexpr T distance_from_line(const Vec3<T>& p, const Vec3<T>& a, const Vec3<T>& b) {
   const Vec3<T> axis = b - a;
   const Vec3<T> unit = (Math<T>::from_int(1) / Math<T>::sqrt(norm2(axis))) * axis;
   return Math<T>::sqrt(norm2(cross(p - a, unit)));
@@ -56,7 +54,8 @@ constexpr GeometryCheck<T> check_range(const CornerGeometry<T>& g) {
     for (const T& v : c)
       if (!within_range(v)) return fault(GeometryFault::out_of_range, id, id, v);
   }
-  return fault(GeometryFault::none, PointId::upper_front, PointId::upper_front, Math<T>::from_int(0));
+  return fault(GeometryFault::none, PointId::upper_front, PointId::upper_front,
+               Math<T>::from_int(0));
 }
 
 template <typename T>
@@ -88,10 +87,9 @@ constexpr GeometryCheck<T> check_points(const CornerGeometry<T>& g) {
     return fault(GeometryFault::upright_degenerate, PointId::tie_rod_outer,
                  PointId::upper_ball_joint, dt);
   if (!(ubj.y > lbj.y))
-    return fault(GeometryFault::steering_axis_downward,
-                 PointId::upper_ball_joint, PointId::lower_ball_joint, ubj.y - lbj.y);
-  return fault(GeometryFault::none, PointId::upper_front, PointId::upper_front,
-               zero);
+    return fault(GeometryFault::steering_axis_downward, PointId::upper_ball_joint,
+                 PointId::lower_ball_joint, ubj.y - lbj.y);
+  return fault(GeometryFault::none, PointId::upper_front, PointId::upper_front, zero);
 }
 
 template <typename T>
@@ -100,15 +98,12 @@ constexpr GeometryCheck<T> check_wheel(const CornerGeometry<T>& g) {
   const PointId wc = PointId::wheel_centre;
   if (!(g.wheel_radius > zero))
     return fault(GeometryFault::bad_wheel_radius, wc, wc, g.wheel_radius);
-  if (!is_unit(g.spin_axis))
-    return fault(GeometryFault::bad_spin_axis, wc, wc, norm2(g.spin_axis));
+  if (!is_unit(g.spin_axis)) return fault(GeometryFault::bad_spin_axis, wc, wc, norm2(g.spin_axis));
   if (!is_unit(g.rack_axis))
-    return fault(GeometryFault::bad_rack_axis, PointId::tie_rod_inner,
-                 PointId::tie_rod_inner, norm2(g.rack_axis));
-  if (g.has_track && !(g.track > zero))
-    return fault(GeometryFault::bad_track, wc, wc, g.track);
-  const Vec3<T> cp =
-      contact_point(g.points.at(PointId::wheel_centre), g.spin_axis, g.wheel_radius);
+    return fault(GeometryFault::bad_rack_axis, PointId::tie_rod_inner, PointId::tie_rod_inner,
+                 norm2(g.rack_axis));
+  if (g.has_track && !(g.track > zero)) return fault(GeometryFault::bad_track, wc, wc, g.track);
+  const Vec3<T> cp = contact_point(g.points.at(PointId::wheel_centre), g.spin_axis, g.wheel_radius);
   const T off = Math<T>::sqrt(norm2(cp));
   if (!(off <= Math<T>::from_int(kContactPointToleranceMm)))
     return fault(GeometryFault::contact_point_off_origin, wc, wc, off);
@@ -117,8 +112,7 @@ constexpr GeometryCheck<T> check_wheel(const CornerGeometry<T>& g) {
 
 // The damper's arm point, in the basis of the wishbone that carries it.
 template <typename T>
-constexpr GeometryCheck<T> set_damper(const CornerGeometry<T>& g,
-                                      BodyCoefficients<T>& out) {
+constexpr GeometryCheck<T> set_damper(const CornerGeometry<T>& g, BodyCoefficients<T>& out) {
   const T zero = Math<T>::from_int(0);
   const Hardpoints<T>& h = g.points;
   const Arm& arm = arm_of(g.damper_carrier);
@@ -133,14 +127,11 @@ constexpr GeometryCheck<T> set_damper(const CornerGeometry<T>& g,
   // On the pivot axis the arm point never moves: no motion ratio to speak of.
   const T off_axis = distance_from_line(arm_point, front, rear);
   if (!(off_axis >= Math<T>::min_separation()))
-    return fault(GeometryFault::damper_degenerate, PointId::damper_arm_point, arm.front,
-                 off_axis);
+    return fault(GeometryFault::damper_degenerate, PointId::damper_arm_point, arm.front, off_axis);
   // Any point of the arm body is expressible; the basis only needs the arm
   // itself to be non-degenerate, which check_points() already proved.
-  body_coefficients(rear - front, joint - front, arm_point - front, zero, out,
-                    BodyScale::length);
-  return fault(GeometryFault::none, PointId::damper_arm_point,
-               PointId::damper_arm_point, zero);
+  body_coefficients(rear - front, joint - front, arm_point - front, zero, out, BodyScale::length);
+  return fault(GeometryFault::none, PointId::damper_arm_point, PointId::damper_arm_point, zero);
 }
 
 }  // namespace detail
@@ -148,8 +139,7 @@ constexpr GeometryCheck<T> set_damper(const CornerGeometry<T>& g,
 // Fills `out` from `g` when the design can be solved; otherwise reports the
 // first fault found and leaves `out` partly filled.
 template <typename T>
-constexpr GeometryCheck<T> make_linkage(const CornerGeometry<T>& g,
-                                        Linkage<T>& out) {
+constexpr GeometryCheck<T> make_linkage(const CornerGeometry<T>& g, Linkage<T>& out) {
   const T zero = Math<T>::from_int(0);
   const T one = Math<T>::from_int(1);
   GeometryCheck<T> check = detail::check_range(g);
@@ -169,8 +159,8 @@ constexpr GeometryCheck<T> make_linkage(const CornerGeometry<T>& g,
   }
   const Vec3<T> u = design.ubj - design.lbj;
   const Vec3<T> v = design.tro - design.lbj;
-  body_coefficients(u, v, g.points.at(kHeight.point) - design.lbj, zero,
-                    out.wheel_centre, BodyScale::length);
+  body_coefficients(u, v, g.points.at(kHeight.point) - design.lbj, zero, out.wheel_centre,
+                    BodyScale::length);
   body_coefficients(u, v, g.spin_axis, zero, out.spin_axis);
   out.damper_arm = {zero, zero, zero, zero, zero, zero};
   if (g.has_damper) {
@@ -185,8 +175,7 @@ constexpr GeometryCheck<T> make_linkage(const CornerGeometry<T>& g,
   if (!solve_linear(jac, rhs, sol))
     return detail::fault(GeometryFault::design_locked, PointId::upper_ball_joint,
                          PointId::lower_ball_joint, zero);
-  return detail::fault(GeometryFault::none, PointId::upper_front,
-                       PointId::upper_front, zero);
+  return detail::fault(GeometryFault::none, PointId::upper_front, PointId::upper_front, zero);
 }
 
 }  // namespace kingpin

@@ -27,8 +27,8 @@ constexpr Pose<T> pose_of(const T (&x)[kUnknowns]) {
 // d pose / d rack into it (each joint's velocity, mm per mm). False when
 // the Jacobian is singular at `p` (a limit of the linkage's travel).
 template <typename T>
-constexpr bool pose_rates(const Linkage<T>& k, const Pose<T>& p, const T& rack,
-                          Pose<T>& per_travel, Pose<T>* per_rack = nullptr) {
+constexpr bool pose_rates(const Linkage<T>& k, const Pose<T>& p, const T& rack, Pose<T>& per_travel,
+                          Pose<T>* per_rack = nullptr) {
   LuFactors<T, kUnknowns> f = {};
   jacobian(k, p, rack, f.lu);
   if (!lu_factor(f)) return false;

@@ -31,8 +31,8 @@ namespace kingpin {
 // and its state.
 template <typename T>
 struct RoadPlacement {
-  T forward;        // body x (ISO 8855, forward) of the corner's origin, its design contact patch, mm
-  T lateral;        // |body y| of it (> 0), mm
+  T forward;  // body x (ISO 8855, forward) of the corner's origin, its design contact patch, mm
+  T lateral;  // |body y| of it (> 0), mm
   T ground_offset;  // its design height above the ground (within 1 mm, taken as on it), mm
 };
 
@@ -118,7 +118,8 @@ RoadPose<T> road_pose(const RoadWheel<T> (&w)[4], const T& axle_spacing) {
       Math<T>::sin_cos_deg(k.camber_deg, sc, cc);
       Math<T>::sin_cos_deg(k.toe_deg, st, ct);
       const T nx = side == 0 ? n_lateral : -n_lateral;
-      const T u = minus(times(cc, plus(times(nx, ct), times(n_forward, st))), times(n_up, sc));  // s . n
+      const T u =
+          minus(times(cc, plus(times(nx, ct), times(n_forward, st))), times(n_up, sc));  // s . n
       out.road_camber_deg[2 * a + side] = -Math<T>::asin_deg(u);
     }
   }

@@ -60,9 +60,9 @@ constexpr int kMaxPoseMm = 8 * kMaxCoordinateMm;
 template <typename T>
 struct SolveReport {
   SolveStatus status;
-  int iterations;       // Newton iterations over all sub-steps
+  int iterations;  // Newton iterations over all sub-steps
   int substeps;
-  Target<T> reached;    // last target solved (the requested one when ok)
+  Target<T> reached;  // last target solved (the requested one when ok)
 };
 
 namespace detail {
@@ -93,8 +93,7 @@ constexpr bool apply_step(Pose<T>& p, const T (&dx)[kUnknowns]) {
 
 // Sub-steps needed so that no sub-step exceeds step_mm in either input.
 template <typename T>
-constexpr int substeps_for(const Target<T>& from, const Target<T>& to,
-                           int step_mm = kMarchStepMm) {
+constexpr int substeps_for(const Target<T>& from, const Target<T>& to, int step_mm = kMarchStepMm) {
   const T dt = Math<T>::abs(to.travel - from.travel);
   const T dr = Math<T>::abs(to.rack - from.rack);
   const T span = dt > dr ? dt : dr;
@@ -125,8 +124,7 @@ constexpr int after_last_iteration(const Linkage<T>& k, const Pose<T>& pose, con
 // Returns the iterations used, or -1 when it did not converge (pose is then
 // unspecified). `status` tells why.
 template <typename T>
-constexpr int newton(const Linkage<T>& k, Pose<T>& pose, const Target<T>& t,
-                     SolveStatus& status) {
+constexpr int newton(const Linkage<T>& k, Pose<T>& pose, const Target<T>& t, SolveStatus& status) {
   T r[kUnknowns] = {};
   LuFactors<T, kUnknowns> f = {};  // the Jacobian, factored in place
   T dx[kUnknowns] = {};
@@ -213,9 +211,8 @@ constexpr int chord_newton(const Linkage<T>& k, Pose<T>& pose, const Target<T>& 
 // `pose` holds the last solved sub-step and the report says which target
 // that was.
 template <typename T>
-constexpr SolveReport<T> march(const Linkage<T>& k, Pose<T>& pose,
-                               const Target<T>& from, const Target<T>& to,
-                               const MarchPolicy& policy = kExactMarch) {
+constexpr SolveReport<T> march(const Linkage<T>& k, Pose<T>& pose, const Target<T>& from,
+                               const Target<T>& to, const MarchPolicy& policy = kExactMarch) {
   const int n = detail::substeps_for(from, to, policy.step_mm);
   const T steps = Math<T>::from_int(n);
   SolveReport<T> report = {SolveStatus::ok, 0, n, from};
@@ -226,7 +223,7 @@ constexpr SolveReport<T> march(const Linkage<T>& k, Pose<T>& pose,
     Pose<T> trial = pose;
     SolveStatus status = SolveStatus::ok;
     const int used = policy.newton == NewtonKind::chord ? chord_newton(k, trial, t, status)
-                                                       : newton(k, trial, t, status);
+                                                        : newton(k, trial, t, status);
     if (used < 0) {
       report.status = status;
       report.substeps = i;

@@ -8,7 +8,8 @@ namespace {
 
 uint16_t crc16_byte(uint16_t crc16, uint8_t byte) {
   unsigned crc = crc16 ^ (unsigned{byte} << 8);
-  for (int bit = 0; bit < 8; ++bit) crc = ((crc & 0x8000u) != 0 ? (crc << 1) ^ 0x1021u : crc << 1) & 0xFFFFu;
+  for (int bit = 0; bit < 8; ++bit)
+    crc = ((crc & 0x8000u) != 0 ? (crc << 1) ^ 0x1021u : crc << 1) & 0xFFFFu;
   return static_cast<uint16_t>(crc);
 }
 
@@ -30,15 +31,27 @@ ConfigureResult configure(const CornerGeometry<fixed::Fixed>& geometry,
   }
   r.build = tables::build_tables(linkage, domain, out);
   switch (r.build.status) {
-    case tables::BuildStatus::ok: r.status = ConfigureStatus::ok; break;
-    case tables::BuildStatus::bad_domain: r.status = ConfigureStatus::bad_domain; break;
-    case tables::BuildStatus::unreachable: r.status = ConfigureStatus::unreachable; break;
-    case tables::BuildStatus::out_of_range: r.status = ConfigureStatus::out_of_range; break;
-    case tables::BuildStatus::over_budget: r.status = ConfigureStatus::over_budget; break;
+    case tables::BuildStatus::ok:
+      r.status = ConfigureStatus::ok;
+      break;
+    case tables::BuildStatus::bad_domain:
+      r.status = ConfigureStatus::bad_domain;
+      break;
+    case tables::BuildStatus::unreachable:
+      r.status = ConfigureStatus::unreachable;
+      break;
+    case tables::BuildStatus::out_of_range:
+      r.status = ConfigureStatus::out_of_range;
+      break;
+    case tables::BuildStatus::over_budget:
+      r.status = ConfigureStatus::over_budget;
+      break;
     case tables::BuildStatus::damper_not_monotonic:
       r.status = ConfigureStatus::damper_not_monotonic;
       break;
-    case tables::BuildStatus::no_damper: r.status = ConfigureStatus::no_damper; break;
+    case tables::BuildStatus::no_damper:
+      r.status = ConfigureStatus::no_damper;
+      break;
   }
   return r;
 }
@@ -48,7 +61,8 @@ uint16_t tables_id(const tables::CornerTables& t, uint16_t crc) {
   const fixed::Fixed bounds[4] = {d.travel_min, d.travel_max, d.rack_min, d.rack_max};
   for (const fixed::Fixed& v : bounds) crc = crc16_word(crc, static_cast<uint64_t>(v.raw()), 8);
   crc = crc16_byte(crc, d.steered ? 1 : 0);
-  if (d.input == tables::TravelInput::damper) {  // (nothing more for a wheel-travel sensor: ids unchanged)
+  if (d.input ==
+      tables::TravelInput::damper) {  // (nothing more for a wheel-travel sensor: ids unchanged)
     crc = crc16_byte(crc, 2);
     const fixed::Fixed span[2] = {t.damper.length_min, t.damper.length_max};
     for (const fixed::Fixed& v : span) crc = crc16_word(crc, static_cast<uint64_t>(v.raw()), 8);

@@ -16,15 +16,15 @@ namespace kingpin::module {
 
 enum class ConfigureStatus : uint8_t {
   ok,
-  bad_geometry,  // see `geometry` for the fault and the points at fault
-  bad_domain,    // min >= max
-  unreachable,   // a grid node or check point cannot be solved: see `build`
-  out_of_range,  // a characteristic does not fit the tables: see `build`
-  over_budget,   // the tables miss the accuracy budget: see `build.accuracy`
-                 // for the worst error and where (do not use them)
+  bad_geometry,          // see `geometry` for the fault and the points at fault
+  bad_domain,            // min >= max
+  unreachable,           // a grid node or check point cannot be solved: see `build`
+  out_of_range,          // a characteristic does not fit the tables: see `build`
+  over_budget,           // the tables miss the accuracy budget: see `build.accuracy`
+                         // for the worst error and where (do not use them)
   damper_not_monotonic,  // a damper sensor whose length does not track the
-                 // travel one way over the domain (tables::kMinDamperRatePerMille)
-  no_damper,     // a damper sensor on a geometry without a damper
+                         // travel one way over the domain (tables::kMinDamperRatePerMille)
+  no_damper,             // a damper sensor on a geometry without a damper
 };
 
 struct ConfigureResult {

@@ -43,7 +43,8 @@ void Module::set_corner(can::Corner corner, const tables::CornerTables* t) {
   if (t != nullptr) c.budget_use_percent = percent_of(t->budget_use_permille);
 }
 
-void Module::set_corner_fault(can::Corner corner, can::CornerConfig state, uint16_t budget_use_permille) {
+void Module::set_corner_fault(can::Corner corner, can::CornerConfig state,
+                              uint16_t budget_use_permille) {
   CornerState& c = corners_[static_cast<int>(corner)];
   c = CornerState{};
   c.config = state;
@@ -61,7 +62,8 @@ bool Module::set_vehicle(const VehicleGeometry* v) {
 
 bool Module::any_config_fault() const {
   for (const CornerState& c : corners_)
-    if (c.config == can::CornerConfig::over_budget || c.config == can::CornerConfig::refused) return true;
+    if (c.config == can::CornerConfig::over_budget || c.config == can::CornerConfig::refused)
+      return true;
   return false;
 }
 
@@ -171,10 +173,15 @@ void Module::answer(int corner, bool sensor_ok, uint64_t now) {
   const tables::Estimate& e = c.last;
   using tables::index_of;
   using tables::Quantity;
-  const can::AlignmentOut a = {e.value[index_of(Quantity::camber)], e.value[index_of(Quantity::toe)],
-                               e.value[index_of(Quantity::caster)], valid, !sensor_ok,
-                               sensor_ok && (e.travel_clamped || e.rack_clamped), rack_stale};
-  const can::SteeringAxisOut s = {e.value[index_of(Quantity::kpi)], e.value[index_of(Quantity::scrub)],
+  const can::AlignmentOut a = {e.value[index_of(Quantity::camber)],
+                               e.value[index_of(Quantity::toe)],
+                               e.value[index_of(Quantity::caster)],
+                               valid,
+                               !sensor_ok,
+                               sensor_ok && (e.travel_clamped || e.rack_clamped),
+                               rack_stale};
+  const can::SteeringAxisOut s = {e.value[index_of(Quantity::kpi)],
+                                  e.value[index_of(Quantity::scrub)],
                                   e.value[index_of(Quantity::trail)], valid};
   send(can::encode_alignment(static_cast<can::Corner>(corner), a, c.alignment_counter));
   send(can::encode_steering_axis(static_cast<can::Corner>(corner), s, c.steering_counter));

@@ -34,17 +34,17 @@ constexpr uint64_t kStatusPeriodUs = uint64_t{can::kModuleStatusCycleMs} * 1000;
 constexpr uint64_t kRoadPeriodUs = uint64_t{can::kRoadCycleMs} * 1000;  // 100 Hz
 
 struct Counters {
-  uint32_t rx;                  // every frame offered to on_frame()
-  uint32_t used;                // accepted and acted on
-  uint32_t rejected_dlc;        // wrong DLC
-  uint32_t rejected_crc;        // bad CRC
-  uint32_t rejected_counter;    // repeated alive counter
+  uint32_t rx;                      // every frame offered to on_frame()
+  uint32_t used;                    // accepted and acted on
+  uint32_t rejected_dlc;            // wrong DLC
+  uint32_t rejected_crc;            // bad CRC
+  uint32_t rejected_counter;        // repeated alive counter
   uint32_t rejected_not_available;  // 0x8000 value or SensorStatus 255
-  uint32_t ignored;             // unknown ID, or a corner with no geometry
-  uint32_t lost;                // frames missed, from alive-counter jumps
-  uint32_t timeouts;            // a fresh sensor went silent
-  uint32_t tx;                  // frames the sink took
-  uint32_t tx_failed;           // frames the sink refused
+  uint32_t ignored;                 // unknown ID, or a corner with no geometry
+  uint32_t lost;                    // frames missed, from alive-counter jumps
+  uint32_t timeouts;                // a fresh sensor went silent
+  uint32_t tx;                      // frames the sink took
+  uint32_t tx_failed;               // frames the sink refused
   // rx == used + rejected(); every input frame lands in exactly one bucket.
   uint32_t rejected() const {
     return rejected_dlc + rejected_crc + rejected_counter + rejected_not_available + ignored;
@@ -89,10 +89,10 @@ class Module {
   // reporting a fault, makes it heard (not silent).
   struct Sensor {
     can::CounterCheck counter;
-    bool seen_ok = false;    // an OK frame since start
+    bool seen_ok = false;  // an OK frame since start
     uint64_t last_ok_us = 0;
-    bool seen = false;       // an accepted frame since start
-    bool heard = false;      // as of the last tick
+    bool seen = false;   // an accepted frame since start
+    bool heard = false;  // as of the last tick
     uint64_t last_seen_us = 0;
   };
   struct CornerState {

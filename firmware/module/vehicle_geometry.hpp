@@ -17,7 +17,8 @@ using VehicleCorner = RoadPlacement<fixed::Fixed>;
 
 struct VehicleGeometry {
   VehicleCorner corner[can::kCorners];  // FL, FR, RL, RR
-  fixed::Fixed axle_spacing;  // front axle x - rear axle x (each the mean of its wheel centres'), mm (> 0)
+  fixed::Fixed
+      axle_spacing;  // front axle x - rear axle x (each the mean of its wheel centres'), mm (> 0)
 };
 
 // What the ground plane divides by: the axle spacing and every corner's

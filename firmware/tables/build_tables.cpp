@@ -74,7 +74,7 @@ class Line {
     const Vec3<Fixed>& b = pose_[1].*point;
     const Vec3<Fixed>& c = pose_[2].*point;
     const Vec3<Fixed> d = a - b;
-    if (nodes_ < 3) return a + d;  // 2a - b
+    if (nodes_ < 3) return a + d;        // 2a - b
     const Vec3<Fixed> step = d + d + d;  // 3a - 3b + c
     return step + c;
   }
@@ -87,8 +87,7 @@ class Line {
 bool solve_along(const Linkage<Fixed>& k, Line& line, const Target<Fixed>& from,
                  const Target<Fixed>& at) {
   Pose<Fixed> pose = line.last();
-  if (!march_to_node(k, pose, line.can_predict() ? line.predicted() : pose, from, at))
-    return false;
+  if (!march_to_node(k, pose, line.can_predict() ? line.predicted() : pose, from, at)) return false;
   line.push(pose);
   return true;
 }
@@ -156,8 +155,9 @@ struct Grid {
   Fixed travel(int i) const {
     if (!check) return node_travel(t, i);
     if (!t.domain.steered) return travel_mid(i);
-    return i == 0 ? node_travel(t, 0)
-                  : (i == kTravelIntervals + 1 ? node_travel(t, kTravelIntervals) : travel_mid(i - 1));
+    return i == 0
+               ? node_travel(t, 0)
+               : (i == kTravelIntervals + 1 ? node_travel(t, kTravelIntervals) : travel_mid(i - 1));
   }
   int points(int i) const {
     if (!t.domain.steered) return 1;
@@ -423,9 +423,9 @@ BuildStatus solve_damper(CornerTables& t, Target<Fixed>& failed) {
   d.length_max = high;
   d.length_step = (high - low) / Fixed::from_int(kDamperIntervals);
   d.inv_length_step = Fixed::from_int(1) / d.length_step;
-  d.rack_step = t.domain.steered
-                    ? (t.domain.rack_max - t.domain.rack_min) / Fixed::from_int(kDamperRackIntervals)
-                    : Fixed::from_int(1);
+  d.rack_step = t.domain.steered ? (t.domain.rack_max - t.domain.rack_min) /
+                                       Fixed::from_int(kDamperRackIntervals)
+                                 : Fixed::from_int(1);
   d.inv_rack_step = Fixed::from_int(1) / d.rack_step;
   // Invert each line: the travel at each length node, by Newton's method on
   // the cubic of the cell that holds it (monotonic, nearly straight: five
@@ -442,8 +442,9 @@ BuildStatus solve_damper(CornerTables& t, Target<Fixed>& failed) {
       const int m = direction > 0 ? step : kDamperIntervals - step;
       const Fixed target = m == kDamperIntervals ? high : low + Fixed::from_int(m) * d.length_step;
       // The cell whose far end has not passed the target (bounded: n cells).
-      while (cell < n - 1 && (spline_point(c, cell, end_of_cell).value - target) *
-                                     Fixed::from_int(direction) < Fixed())
+      while (cell < n - 1 &&
+             (spline_point(c, cell, end_of_cell).value - target) * Fixed::from_int(direction) <
+                 Fixed())
         ++cell;
       const Fixed start = spline_point(c, cell, 0).value;
       const Fixed end = spline_point(c, cell, end_of_cell).value;
@@ -461,7 +462,8 @@ BuildStatus solve_damper(CornerTables& t, Target<Fixed>& failed) {
       failed.travel = travel;
       if (!to_table(travel, row[m + 1]) ||
           ((m == 0 || m == kDamperIntervals) &&  // d travel / d length x spacing
-           !to_table(d.length_step / p.slope * t.travel_step, row[m == 0 ? 0 : kDamperCoefficients - 1]))) {
+           !to_table(d.length_step / p.slope * t.travel_step,
+                     row[m == 0 ? 0 : kDamperCoefficients - 1]))) {
         failed.rack = rack_of(r);
         return BuildStatus::out_of_range;
       }
@@ -602,8 +604,8 @@ BuildResult build_tables(const Linkage<Fixed>& k, const Domain& d, CornerTables&
   t.domain = d;
   t.travel_step = (d.travel_max - d.travel_min) / Fixed::from_int(kTravelIntervals);
   t.inv_travel_step = Fixed::from_int(1) / t.travel_step;
-  t.rack_step = d.steered ? (d.rack_max - d.rack_min) / Fixed::from_int(kRackIntervals)
-                          : Fixed::from_int(1);
+  t.rack_step =
+      d.steered ? (d.rack_max - d.rack_min) / Fixed::from_int(kRackIntervals) : Fixed::from_int(1);
   t.inv_rack_step = Fixed::from_int(1) / t.rack_step;
   t.budget_use_permille = 0;
 

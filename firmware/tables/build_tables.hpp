@@ -54,17 +54,17 @@ constexpr int kMaxDomainMm = 10000;
 
 enum class BuildStatus : unsigned char {
   ok,
-  bad_domain,    // min >= max, or a bound beyond +-kMaxDomainMm
-  unreachable,   // a node or check point cannot be solved (or its slope
-                 // taken: the Jacobian is singular there): see travel/rack
-  out_of_range,  // a value or coefficient does not fit Q15.16 (|v| >= 32768)
-  over_budget,   // built, but the check found an error beyond the budget:
-                 // see accuracy (the tables are complete, not to be trusted)
+  bad_domain,            // min >= max, or a bound beyond +-kMaxDomainMm
+  unreachable,           // a node or check point cannot be solved (or its slope
+                         // taken: the Jacobian is singular there): see travel/rack
+  out_of_range,          // a value or coefficient does not fit Q15.16 (|v| >= 32768)
+  over_budget,           // built, but the check found an error beyond the budget:
+                         // see accuracy (the tables are complete, not to be trusted)
   damper_not_monotonic,  // a damper input whose length does not change with
-                 // travel one way, at least kMinDamperRatePerMille mm per
-                 // 1000 mm, over the whole domain (or whose lengths at the
-                 // rack lines share no span): see travel/rack
-  no_damper,     // a damper input on a geometry without a damper
+                         // travel one way, at least kMinDamperRatePerMille mm per
+                         // 1000 mm, over the whole domain (or whose lengths at the
+                         // rack lines share no span): see travel/rack
+  no_damper,             // a damper input on a geometry without a damper
 };
 
 // A damper sensor's length must change at least this much per 1000 mm of
@@ -77,8 +77,8 @@ struct Accuracy {
   Fixed error[kQuantities];   // worst |estimate - exact| at the check points
   Fixed travel[kQuantities];  // where each was found
   Fixed rack[kQuantities];
-  int worst;                  // the quantity with the largest share of its budget
-  int points;                 // check points compared
+  int worst;   // the quantity with the largest share of its budget
+  int points;  // check points compared
   // A damper sensor: the estimates from the damper's exact length change
   // there count too, at every check point the damper table spans
   // (damper_points of them); and the worst wheel travel it gave, off the
@@ -94,8 +94,7 @@ struct BuildResult {
   Accuracy accuracy;  // for ok and over_budget
 };
 
-BuildResult build_tables(const Linkage<Fixed>& linkage, const Domain& domain,
-                         CornerTables& out);
+BuildResult build_tables(const Linkage<Fixed>& linkage, const Domain& domain, CornerTables& out);
 
 // Pass 2 (in the header for its tests): pass 1's node values and edge
 // slopes (the layout NodeVisit in build_tables.cpp writes) into B-spline

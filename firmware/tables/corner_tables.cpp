@@ -42,7 +42,8 @@ struct Weights {
 };
 
 uint32_t product_q30(uint32_t a, uint32_t b) {
-  return static_cast<uint32_t>((uint64_t{a} * b + (uint64_t{1} << (kWeightBits - 1))) >> kWeightBits);
+  return static_cast<uint32_t>((uint64_t{a} * b + (uint64_t{1} << (kWeightBits - 1))) >>
+                               kWeightBits);
 }
 
 Weights bspline(uint32_t f) {
@@ -159,8 +160,8 @@ Fixed node_rack(const CornerTables& t, int j) {
 }
 
 void estimate_into(const CornerTables& t, Fixed travel, Fixed rack, Estimate& e) {
-  const Cell ct = locate(travel, t.domain.travel_min, t.domain.travel_max, t.inv_travel_step,
-                         kTravelIntervals);
+  const Cell ct =
+      locate(travel, t.domain.travel_min, t.domain.travel_max, t.inv_travel_step, kTravelIntervals);
   Cell cr = {0, 0, false, Fixed()};  // not steered: every row alike, any weights give the row
   if (t.domain.steered)
     cr = locate(rack, t.domain.rack_min, t.domain.rack_max, t.inv_rack_step, kRackIntervals);
@@ -190,15 +191,16 @@ Fixed wheel_travel(const CornerTables& t, Fixed reading, Fixed rack, bool& clamp
   int64_t sum = 0;  // Q46
   for (int j = 0; j < 4; ++j) {
     const int32_t* c = &d.coefficients[cr.index + j][cl.index];
-    const int64_t row = int64_t{c[0]} * wl.w[0] + int64_t{c[1]} * wl.w[1] + int64_t{c[2]} * wl.w[2] +
-                        int64_t{c[3]} * wl.w[3];
+    const int64_t row = int64_t{c[0]} * wl.w[0] + int64_t{c[1]} * wl.w[1] +
+                        int64_t{c[2]} * wl.w[2] + int64_t{c[3]} * wl.w[3];
     sum += round_shift(row, kWeightBits) * wr.w[j];
   }
   return Fixed::from_raw(round_shift(sum, kSumBits - Fixed::kFractionBits));
 }
 
 void estimate_reading_into(const CornerTables& t, Fixed reading, Fixed rack, Estimate& e) {
-  if (t.domain.input != TravelInput::damper) {  // the reading is the travel: the frame path as before
+  if (t.domain.input !=
+      TravelInput::damper) {  // the reading is the travel: the frame path as before
     estimate_into(t, reading, rack, e);
     return;
   }
@@ -229,12 +231,11 @@ LinePoint spline_point(const int32_t* c, int cell, uint32_t f) {
 void contact_point(const CornerTables& t, Fixed& travel, Fixed rack, Vec3<Fixed>& xyz) {
   const Domain& d = t.domain;
   // Every other node: twice the step, half the inverse.
-  const Cell ct = locate(travel, d.travel_min, d.travel_max, half_of(t.inv_travel_step),
-                         kContactIntervals);
+  const Cell ct =
+      locate(travel, d.travel_min, d.travel_max, half_of(t.inv_travel_step), kContactIntervals);
   Cell cr = {0, 0, false, Fixed()};  // a rear corner: row 0, weight 0 on row 1
   if (d.steered)
-    cr = locate(rack, d.rack_min, d.rack_max, half_of(t.inv_rack_step),
-                kContactRackIntervals);
+    cr = locate(rack, d.rack_min, d.rack_max, half_of(t.inv_rack_step), kContactRackIntervals);
   // Bilinear weights of the cell's four nodes, Q30, summing to one.
   const uint32_t ft = ct.fraction, fr = cr.fraction;
   const int32_t w11 = static_cast<int32_t>(product_q30(ft, fr));
@@ -249,8 +250,9 @@ void contact_point(const CornerTables& t, Fixed& travel, Fixed rack, Vec3<Fixed>
     // Q7 x Q30 = Q37, |sum| < 2^15 x 2^30, rounded once to Q24; y with the
     // (clamped) travel added back, |travel| <= kMaxDomainMm: no overflow.
     constexpr int kDrop = kContactFractionBits + kWeightBits - Fixed::kFractionBits;
-    const int64_t sum = int64_t{n[j][i]} * w00 + int64_t{n[j][i + 1]} * w10 + int64_t{n[jn][i]} * w01 +
-                        int64_t{n[jn][i + 1]} * w11 + (q == 1 ? ct.x.raw() * (int64_t{1} << kDrop) : 0);
+    const int64_t sum = int64_t{n[j][i]} * w00 + int64_t{n[j][i + 1]} * w10 +
+                        int64_t{n[jn][i]} * w01 + int64_t{n[jn][i + 1]} * w11 +
+                        (q == 1 ? ct.x.raw() * (int64_t{1} << kDrop) : 0);
     *v[q] = Fixed::from_raw(round_shift(sum, kDrop));
   }
   travel = ct.x;

@@ -63,9 +63,9 @@ enum class TravelInput : uint8_t { wheel_travel, damper };
 struct Domain {
   Fixed travel_min;  // mm of wheel travel
   Fixed travel_max;
-  Fixed rack_min;    // mm; ignored when not steered
+  Fixed rack_min;  // mm; ignored when not steered
   Fixed rack_max;
-  bool steered;      // false: a rear corner, travel only
+  bool steered;  // false: a rear corner, travel only
   TravelInput input = TravelInput::wheel_travel;
 };
 
@@ -75,7 +75,7 @@ struct Domain {
 // like the quantities, on every other rack node of the tables. It spans the
 // length changes the whole travel domain reaches at every rack; beyond, the
 // input is clamped and flagged.
-constexpr int kDamperIntervals = kTravelIntervals;    // along the length change
+constexpr int kDamperIntervals = kTravelIntervals;  // along the length change
 constexpr int kDamperRackIntervals = kRackIntervals / 2;
 constexpr int kDamperCoefficients = kDamperIntervals + 3;
 constexpr int kDamperRackCoefficients = kDamperRackIntervals + 3;
@@ -86,7 +86,7 @@ struct DamperTable {
   Fixed length_max;
   Fixed length_step;
   Fixed inv_length_step;
-  Fixed rack_step;   // over the tables' rack domain
+  Fixed rack_step;  // over the tables' rack domain
   Fixed inv_rack_step;
   int32_t coefficients[kDamperRackCoefficients][kDamperCoefficients];  // wheel travel, mm, Q15.16
 };
@@ -118,7 +118,7 @@ void contact_point(const CornerTables& t, Fixed& travel, Fixed rack, Vec3<Fixed>
 
 struct CornerTables {
   Domain domain;
-  Fixed travel_step;      // mm between nodes
+  Fixed travel_step;  // mm between nodes
   Fixed rack_step;
   Fixed inv_travel_step;  // 1 / step (Q24 like any Fixed; estimate() multiplies
   Fixed inv_rack_step;    // its raw by the raw offset from min: a 64-bit Q48 product)

@@ -45,7 +45,10 @@ __attribute__((section(".vectors"), used)) void (*const g_vectors[16])() = {
     fault_handler,  // MemManage
     fault_handler,  // BusFault
     fault_handler,  // UsageFault
-    nullptr, nullptr, nullptr, nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
     fault_handler,  // SVCall: nothing here uses SVC
     fault_handler,  // DebugMonitor
     nullptr,

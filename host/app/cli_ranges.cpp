@@ -28,20 +28,23 @@ Number parse_number(const std::string& s, double& out) {
 
 [[noreturn]] void refuse(const std::string& option, const char* unit, const std::string& text,
                          const std::string& why) {
-  throw InputError(option + ": expected FROM:TO in " + unit + ", e.g. " + option + "=-60:60; got '" +
-                   text + "': " + why);
+  throw InputError(option + ": expected FROM:TO in " + unit + ", e.g. " + option +
+                   "=-60:60; got '" + text + "': " + why);
 }
 
 void check_number(Number n, const std::string& value, const std::string& option, const char* unit,
                   const std::string& text) {
   switch (n) {
-    case Number::ok: return;
-    case Number::unreadable: refuse(option, unit, text, "'" + value + "' is not a number");
+    case Number::ok:
+      return;
+    case Number::unreadable:
+      refuse(option, unit, text, "'" + value + "' is not a number");
     case Number::too_large:
       refuse(option, unit, text, "'" + value + "' is too large to compute with (beyond 1.8e308)");
     case Number::too_small:
       refuse(option, unit, text,
-             "'" + value + "' is too close to zero to compute with (below 2.2e-308 in magnitude); write 0");
+             "'" + value +
+                 "' is too close to zero to compute with (below 2.2e-308 in magnitude); write 0");
   }
 }
 
@@ -80,7 +83,8 @@ CLI::Validator output_path() {
 
 void check_summary_output(const std::string& output, bool summary) {
   if (summary && output == "-")
-    throw InputError("-o -: with --summary, standard output carries the summary; give -o a file for the CSV");
+    throw InputError(
+        "-o -: with --summary, standard output carries the summary; give -o a file for the CSV");
 }
 
 // The largest N with (N+1)^inputs <= kMaxGridRows.

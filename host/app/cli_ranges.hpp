@@ -17,7 +17,9 @@ CLI::Validator not_negative();
 // For an output file option (-o FILE): an empty name is refused; "-" is
 // standard output, as when the option is not given.
 CLI::Validator output_path();
-inline bool is_standard_output(const std::string& output) { return output.empty() || output == "-"; }
+inline bool is_standard_output(const std::string& output) {
+  return output.empty() || output == "-";
+}
 // InputError unless -o OUTPUT can share standard output with --summary.
 void check_summary_output(const std::string& output, bool summary);
 

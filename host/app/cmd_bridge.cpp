@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "bridge/bridge.hpp"
-#include "can/messages.hpp"
-#include "hal/clock.hpp"
-#include "common/input_error.hpp"
-#include "common/stop_signals.hpp"
 #include "app/corner_file_options.hpp"
+#include "bridge/bridge.hpp"
 #include "calibration/car_option.hpp"
-#include "common/output_file.hpp"
 #include "calibration/module_setup.hpp"
+#include "can/messages.hpp"
+#include "common/input_error.hpp"
+#include "common/output_file.hpp"
+#include "common/stop_signals.hpp"
+#include "hal/clock.hpp"
 #include "hal/socketcan_bus.hpp"
 
 namespace kingpin::host {
@@ -29,7 +29,7 @@ struct BridgeOptions {
   std::string car;
   double stats_period_s = 0.0;  // 0: no periodic line
   std::string stats_json;
-  double duration_s = 0.0;      // 0: until SIGINT/SIGTERM
+  double duration_s = 0.0;  // 0: until SIGINT/SIGTERM
   int receive_buffer = 8 << 20;
 };
 
@@ -37,7 +37,8 @@ void check(const BridgeOptions& o) {
   if (!(o.duration_s >= 0) || o.duration_s > kMaxSeconds)
     throw InputError("--duration: must be between 0 and " + std::to_string(kMaxSeconds) + " s");
   if (!(o.stats_period_s >= 0) || o.stats_period_s > kMaxSeconds)
-    throw InputError("--stats: the period must be between 0 and " + std::to_string(kMaxSeconds) + " s");
+    throw InputError("--stats: the period must be between 0 and " + std::to_string(kMaxSeconds) +
+                     " s");
 }
 
 void run(const BridgeOptions& o) {
@@ -46,8 +47,8 @@ void run(const BridgeOptions& o) {
   std::optional<OutputFile> stats;  // opened now: a bad path fails before the run
   if (!o.stats_json.empty())
     stats.emplace(o.stats_json, "--stats-json",
-                  std::vector<std::string>{o.car, o.files.front, o.files.rear,
-                                           o.files.front_right, o.files.rear_right});
+                  std::vector<std::string>{o.car, o.files.front, o.files.rear, o.files.front_right,
+                                           o.files.rear_right});
   // Kernel filters: the four ride-height sensors and the rack, nothing else.
   hal::SocketCanBus bus(o.iface, {{can::kRideHeightId, 0x7FC}, {can::kRackPositionId, 0x7FF}},
                         /*receive_errors=*/true, o.receive_buffer);
@@ -90,9 +91,10 @@ void add_bridge_command(CLI::App& app, CommandMode mode) {
       "Alignment, SteeringAxis and ModuleStatus frames out (dbc/kingpin.dbc); with --car also "
       "RoadCamber and BodyAttitude.");
   cmd->add_option("--iface", o->iface, "CAN interface, e.g. vcan0 or can0")->required();
-  cmd->add_option("--car", o->car,
-                  "vehicle file (TOML): its four wheels' tables, instead of --front/--rear/--fr/--rr; with "
-                  "a rear axle also RoadCamber_xx and BodyAttitude every 10 ms (camber to the road)");
+  cmd->add_option(
+      "--car", o->car,
+      "vehicle file (TOML): its four wheels' tables, instead of --front/--rear/--fr/--rr; with "
+      "a rear axle also RoadCamber_xx and BodyAttitude every 10 ms (camber to the road)");
   add_corner_file_options(*cmd, o->files);
   cmd->add_option("--stats", o->stats_period_s,
                   "print the counters to standard error every SECONDS")
@@ -102,7 +104,8 @@ void add_bridge_command(CLI::App& app, CommandMode mode) {
                   "write {rx, used, rejected, dropped_kernel, tx, tx_errors, latency_us: {p50, "
                   "p99, max}} to FILE on exit");
   cmd->add_option("--duration", o->duration_s, "stop after SECONDS (default: at SIGINT/SIGTERM)");
-  cmd->add_option("--rcvbuf", o->receive_buffer, "socket receive buffer, bytes")->capture_default_str();
+  cmd->add_option("--rcvbuf", o->receive_buffer, "socket receive buffer, bytes")
+      ->capture_default_str();
   cmd->footer(
       "Counts: frames in = used + rejected; the kernel's drops (SO_RXQ_OVFL) are counted apart; "
       "turns: passes of the loop, each waiting up to 10 ms for the bus. SIGUSR1 prints the "
@@ -111,8 +114,10 @@ void add_bridge_command(CLI::App& app, CommandMode mode) {
       "Exit status: 0 stopped by a signal or --duration, 1 a system failure, 2 bad options or "
       "geometry, 3 tables the linkage cannot reach.");
   cmd->callback([o, mode] {
-    if (mode == CommandMode::run) run(*o);
-    else check(*o);
+    if (mode == CommandMode::run)
+      run(*o);
+    else
+      check(*o);
   });
 }
 

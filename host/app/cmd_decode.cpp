@@ -50,7 +50,8 @@ void run(const DecodeOptions& o) {
   std::ifstream in;
   open_input(in, o.log, "the log");
   std::optional<OutputFile> file;
-  if (!is_standard_output(o.output)) file.emplace(o.output, "-o", std::vector<std::string>{o.log, o.dbc});
+  if (!is_standard_output(o.output))
+    file.emplace(o.output, "-o", std::vector<std::string>{o.log, o.dbc});
   std::ostream& out = file ? file->stream() : standard_output();
   CandumpReader reader(in, o.log);
   std::string rows = decoder.header() + '\n';
@@ -64,10 +65,14 @@ void run(const DecodeOptions& o) {
     }
   }
   out.write(rows.data(), static_cast<std::streamsize>(rows.size()));
-  if (file) file->commit();
-  else finish_standard_output();  // before a summary that says it worked
+  if (file)
+    file->commit();
+  else
+    finish_standard_output();  // before a summary that says it worked
   std::string summary = decoder.summary();
-  if (reader.skipped_events() > 0) summary += "; " + std::to_string(reader.skipped_events()) + " ASC events that are no frame skipped";
+  if (reader.skipped_events() > 0)
+    summary +=
+        "; " + std::to_string(reader.skipped_events()) + " ASC events that are no frame skipped";
   std::cerr << "kingpin decode: " << summary << '\n';
 }
 
@@ -75,10 +80,11 @@ void run(const DecodeOptions& o) {
 
 void add_decode_command(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<DecodeOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "decode",
-      "Decode a CAN log (candump -l file, -L or default output, or Vector ASC) through a DBC file into CSV: "
-      "one row per frame with its E2E checks and physical signal values.");
+  CLI::App* cmd =
+      app.add_subcommand("decode",
+                         "Decode a CAN log (candump -l file, -L or default output, or Vector ASC) "
+                         "through a DBC file into CSV: "
+                         "one row per frame with its E2E checks and physical signal values.");
   cmd->add_option("log", o->log,
                   "the log: '(1700000000.123456) vcan0 120#D204000000000066' lines, candump's "
                   "'vcan0  120   [8]  D2 04 ...' output, or a Vector ASC file")
@@ -86,26 +92,32 @@ void add_decode_command(CLI::App& app, CommandMode mode) {
   cmd->add_option("--dbc", o->dbc, "the CAN database")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "write the CSV to FILE instead of standard output (-)")
       ->transform(output_path());
-  cmd->add_option("--messages", o->selection.messages,
-                  "only the rows of these messages: names or IDs, comma-separated (0x120 or 288: the "
-                  "standard ID; 0x120x, 288x or 00000120: the extended one)")
+  cmd->add_option(
+         "--messages", o->selection.messages,
+         "only the rows of these messages: names or IDs, comma-separated (0x120 or 288: the "
+         "standard ID; 0x120x, 288x or 00000120: the extended one)")
       ->delimiter(',')
       ->type_name("LIST");
-  cmd->add_option("--signals", o->selection.signals,
-                  "only these signal columns, SIGNAL or MESSAGE.SIGNAL, comma-separated, and the rows of "
-                  "messages that carry one")
+  cmd->add_option(
+         "--signals", o->selection.signals,
+         "only these signal columns, SIGNAL or MESSAGE.SIGNAL, comma-separated, and the rows of "
+         "messages that carry one")
       ->delimiter(',')
       ->type_name("LIST");
-  cmd->add_flag("--choices", o->selection.choices,
-                "write a value's VAL_ name (e.g. NotAvailable) instead of its number where the DBC names it");
+  cmd->add_flag(
+      "--choices", o->selection.choices,
+      "write a value's VAL_ name (e.g. NotAvailable) instead of its number where the DBC names it");
   cmd->footer(
-      "Columns: timestamp,interface,id,message,dlc,crc_ok,counter,counter_status, then one per signal "
+      "Columns: timestamp,interface,id,message,dlc,crc_ok,counter,counter_status, then one per "
+      "signal "
       "name of the DBC (MESSAGE.SIGNAL where a name clashes; the Counter and CRC of kingpin's E2E "
       "messages excepted). Values are exact: integers of up to 64 bits times the factor plus the "
       "offset, float and double signals as the IEEE value. Messages the DBC does not let kingpin "
-      "decode are warned about once each on standard error (FILE:LINE) and listed by name. A summary "
+      "decode are warned about once each on standard error (FILE:LINE) and listed by name. A "
+      "summary "
       "goes to standard error.\n"
-      "Exit status: 0 done, 1 output failure, 2 a bad option, DBC or log line (the message names the "
+      "Exit status: 0 done, 1 output failure, 2 a bad option, DBC or log line (the message names "
+      "the "
       "file and line).");
   cmd->callback([o, mode] {
     if (mode == CommandMode::run) run(*o);  // its options need the DBC to check

@@ -11,14 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "app/corner_file_options.hpp"
+#include "calibration/car_option.hpp"
+#include "calibration/module_setup.hpp"
 #include "can/messages.hpp"
 #include "canlog/candump_log.hpp"
 #include "common/input_error.hpp"
-#include "app/corner_file_options.hpp"
-#include "calibration/car_option.hpp"
 #include "common/input_file.hpp"
 #include "common/output_file.hpp"
-#include "calibration/module_setup.hpp"
 #include "replay/replay.hpp"
 #include "replay/replay_plot.hpp"
 #include "view/gnuplot_figure.hpp"
@@ -45,11 +45,16 @@ std::string names_text(const std::vector<std::string>& names) {
 
 const char* state_name(uint8_t s) {
   switch (s) {
-    case 0: return "starting";
-    case 1: return "running";
-    case 2: return "degraded";
-    case 3: return "not configured";
-    default: return "unknown";
+    case 0:
+      return "starting";
+    case 1:
+      return "running";
+    case 2:
+      return "degraded";
+    case 3:
+      return "not configured";
+    default:
+      return "unknown";
   }
 }
 
@@ -57,16 +62,20 @@ const char* state_name(uint8_t s) {
 // every check that needs no file.
 ReplayOptions resolved(ReplayOptions o) {
   if (o.positional.empty() || o.positional.size() > 3)
-    throw InputError("expected [FRONT.toml [REAR.toml]] LOG: at most two geometry files, then the log");
+    throw InputError(
+        "expected [FRONT.toml [REAR.toml]] LOG: at most two geometry files, then the log");
   if (!o.car.empty() && o.positional.size() > 1)
-    throw InputError("--car " + o.car + " and geometry files " + o.positional[0] + ": give one or the other");
+    throw InputError("--car " + o.car + " and geometry files " + o.positional[0] +
+                     ": give one or the other");
   const size_t geometries = o.positional.size() - 1;
   if (geometries >= 1) {
-    if (!o.files.front.empty()) throw InputError("the front geometry is given twice (--front and " + o.positional[0] + ")");
+    if (!o.files.front.empty())
+      throw InputError("the front geometry is given twice (--front and " + o.positional[0] + ")");
     o.files.front = o.positional[0];
   }
   if (geometries == 2) {
-    if (!o.files.rear.empty()) throw InputError("the rear geometry is given twice (--rear and " + o.positional[1] + ")");
+    if (!o.files.rear.empty())
+      throw InputError("the rear geometry is given twice (--rear and " + o.positional[1] + ")");
     o.files.rear = o.positional[1];
   }
   if (!o.plot.empty()) view::check_plot_file(o.plot);
@@ -80,8 +89,8 @@ void run(const ReplayOptions& options) {
 
   std::ifstream in;
   open_input(in, log, "the log");
-  const std::vector<std::string> inputs = {log, o.car, o.files.front, o.files.rear,
-                                           o.files.front_right, o.files.rear_right};
+  const std::vector<std::string> inputs = {
+      log, o.car, o.files.front, o.files.rear, o.files.front_right, o.files.rear_right};
   std::optional<OutputFile> file;
   if (!is_standard_output(o.output)) file.emplace(o.output, "-o", inputs);
   std::optional<OutputFile> plot;
@@ -116,25 +125,29 @@ void run(const ReplayOptions& options) {
                     ": replay runs one bus and will not merge two; pick one with --iface " + bus +
                     " or --iface " + f.iface);
       ++skipped;
-      if (std::find(others.begin(), others.end(), f.iface) == others.end()) others.push_back(f.iface);
+      if (std::find(others.begin(), others.end(), f.iface) == others.end())
+        others.push_back(f.iface);
       continue;
     }
     if (!any) start_us = f.time_us;
     any = true;
-    if (!replay.feed(f)) reader.fail("timestamp " + f.timestamp + " is earlier than the previous frame's");
+    if (!replay.feed(f))
+      reader.fail("timestamp " + f.timestamp + " is earlier than the previous frame's");
   }
   if (!any && skipped > 0)
     throw InputError(log + ": --iface " + o.iface + ": no frame on it; the log's " +
-                     (others.size() == 1 ? "interface is " : "interfaces are ") + names_text(others));
+                     (others.size() == 1 ? "interface is " : "interfaces are ") +
+                     names_text(others));
   if (!file) finish_standard_output();  // before a summary that says it worked
 
   const module::Counters& c = replay.counters();
   std::ostringstream s;
   s << "kingpin replay: " << replay.frames() << " frames";
-  if (skipped > 0) s << " on " << bus << " (" << skipped << " on " << names_text(others) << " skipped)";
-  s << ", " << c.used << " used, " << c.rejected()
-    << " rejected (" << c.rejected_crc << " CRC, " << c.rejected_counter << " counter, " << c.rejected_dlc
-    << " DLC, " << c.rejected_not_available << " not available, " << c.ignored << " other IDs";
+  if (skipped > 0)
+    s << " on " << bus << " (" << skipped << " on " << names_text(others) << " skipped)";
+  s << ", " << c.used << " used, " << c.rejected() << " rejected (" << c.rejected_crc << " CRC, "
+    << c.rejected_counter << " counter, " << c.rejected_dlc << " DLC, " << c.rejected_not_available
+    << " not available, " << c.ignored << " other IDs";
   if (replay.extended_frames() > 0)
     s << "; " << replay.extended_frames() << " extended, remote, error or CAN FD frames skipped";
   s << "), " << c.lost << " frames lost, " << c.timeouts << " timeouts";
@@ -159,35 +172,45 @@ void add_replay_command(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<ReplayOptions>();
   CLI::App* cmd = app.add_subcommand(
       "replay",
-      "Run the real-time core offline over a candump log of sensor frames (e.g. from kingpin sensors "
+      "Run the real-time core offline over a candump log of sensor frames (e.g. from kingpin "
+      "sensors "
       "--out) and write one CSV row per Alignment/SteeringAxis pair it sends; with --car also the "
-      "corner's camber to the road and the body's roll, pitch and warp (road_camber_deg, road_valid, road_clamped, "
+      "corner's camber to the road and the body's roll, pitch and warp (road_camber_deg, "
+      "road_valid, road_clamped, "
       "roll_deg, pitch_deg, warp_deg: the module's last RoadCamber and BodyAttitude).");
-  cmd->add_option("files", o->positional,
-                  "[FRONT.toml [REAR.toml]] LOG: geometry files (instead of --front/--rear), then the log")
+  cmd->add_option(
+         "files", o->positional,
+         "[FRONT.toml [REAR.toml]] LOG: geometry files (instead of --front/--rear), then the log")
       ->required();
-  cmd->add_option("--car", o->car,
-                  "vehicle file (TOML): its four wheels' tables (and, with a rear axle, its geometry for "
-                  "camber to the road), instead of geometry files");
+  cmd->add_option(
+      "--car", o->car,
+      "vehicle file (TOML): its four wheels' tables (and, with a rear axle, its geometry for "
+      "camber to the road), instead of geometry files");
   add_corner_file_options(*cmd, o->files);
-  cmd->add_option("--iface", o->iface,
-                  "use only the frames of this interface (candump's name, e.g. can1; an ASC log's "
-                  "channel number): without it, a log with frames from several interfaces is refused");
+  cmd->add_option(
+      "--iface", o->iface,
+      "use only the frames of this interface (candump's name, e.g. can1; an ASC log's "
+      "channel number): without it, a log with frames from several interfaces is refused");
   cmd->add_option("-o,--output", o->output, "write the CSV to FILE instead of standard output (-)")
       ->transform(output_path());
-  cmd->add_option("--plot", o->plot, "draw camber and toe against time per corner to FILE.png or FILE.svg (gnuplot)");
+  cmd->add_option("--plot", o->plot,
+                  "draw camber and toe against time per corner to FILE.png or FILE.svg (gnuplot)");
   cmd->footer(
       "Columns: timestamp,corner,camber_deg,toe_deg,caster_deg,kpi_deg,scrub_mm,trail_mm,valid,"
       "sensor_fault,clamped,rack_stale, decoded from the module's own frames; with --car then "
-      "road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg (the road flags are the RoadCamber "
-      "frame's: Valid needs all four corners, Clamped is set when any corner's estimate was). The module's clock is the "
+      "road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg (the road flags are the "
+      "RoadCamber "
+      "frame's: Valid needs all four corners, Clamped is set when any corner's estimate was). The "
+      "module's clock is the "
       "log's time; it ticks at least every 10 ms of it. The log is one bus: a log with frames from "
       "several interfaces is refused unless --iface picks one. A summary goes to standard error.\n"
       "Exit status: 0 done, 1 output failure, 2 bad options, geometry or log, 3 tables the linkage "
       "cannot reach.");
   cmd->callback([o, mode] {
-    if (mode == CommandMode::run) run(*o);
-    else (void)resolved(*o);
+    if (mode == CommandMode::run)
+      run(*o);
+    else
+      (void)resolved(*o);
   });
 }
 

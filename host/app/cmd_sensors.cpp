@@ -87,7 +87,8 @@ Plan profile_plan(const SensorsOptions& o) {
     const SensorSample s = profile_sample(profile, static_cast<double>(c.time_us) * 1e-6);
     const double mm[kSensorSlots] = {s.rack_mm, s.travel_mm[0], s.travel_mm[1], s.travel_mm[2],
                                      s.travel_mm[3]};
-    for (int i = 0; i < kSensorSlots; ++i) c.raw[i] = sensor_raw(mm[i]).value_or(can::kNotAvailable);
+    for (int i = 0; i < kSensorSlots; ++i)
+      c.raw[i] = sensor_raw(mm[i]).value_or(can::kNotAvailable);
     return c;
   };
   // Refuse values outside the signal range before sending anything.
@@ -98,8 +99,10 @@ Plan profile_plan(const SensorsOptions& o) {
                                      s.travel_mm[3]};
     for (int i = 0; i < kSensorSlots; ++i)
       if (!sensor_raw(mm[i]))
-        throw InputError("--profile " + o.profile + ": " + kSlotNames[i] + " " + seconds_text(mm[i]) +
-                         " mm at t = " + seconds_text(static_cast<double>(t) * 1e-6) + " s is outside the signal's range -327.67..327.67 mm");
+        throw InputError("--profile " + o.profile + ": " + kSlotNames[i] + " " +
+                         seconds_text(mm[i]) +
+                         " mm at t = " + seconds_text(static_cast<double>(t) * 1e-6) +
+                         " s is outside the signal's range -327.67..327.67 mm");
   }
   std::ostringstream what;
   what << "profile " << o.profile << ", " << p.cycles << " cycles over " << seconds_text(duration)
@@ -115,14 +118,17 @@ Plan csv_plan(const SensorsOptions& o) {
     const uint64_t end = to_us(*o.duration_s);
     size_t keep = 0;
     while (keep < rows->size() && (*rows)[keep].cycle.time_us < end) ++keep;
-    if (keep == 0) throw InputError(o.csv + ": no row before --duration " + seconds_text(*o.duration_s) + " s");
+    if (keep == 0)
+      throw InputError(o.csv + ": no row before --duration " + seconds_text(*o.duration_s) + " s");
     rows->resize(keep);
   }
   Plan p;
   p.cycles = rows->size();
-  p.duration_s = o.duration_s ? *o.duration_s : static_cast<double>(rows->back().cycle.time_us) * 1e-6;
+  p.duration_s =
+      o.duration_s ? *o.duration_s : static_cast<double>(rows->back().cycle.time_us) * 1e-6;
   p.source = [rows](uint64_t k) { return (*rows)[k].cycle; };
-  p.what = o.csv + ", " + std::to_string(p.cycles) + " rows over " + seconds_text(p.duration_s) + " s";
+  p.what =
+      o.csv + ", " + std::to_string(p.cycles) + " rows over " + seconds_text(p.duration_s) + " s";
   return p;
 }
 
@@ -144,8 +150,8 @@ void check_dampers(const SensorsOptions& o) {
   for (const std::string& text : o.dampers) {
     const int slot = parse_damper_option(text).first;
     if (!given[slot].empty())
-      throw InputError("--damper " + std::string(kSlotNames[slot]) + " is given twice (" + given[slot] +
-                       " and " + text + "): one geometry per slot");
+      throw InputError("--damper " + std::string(kSlotNames[slot]) + " is given twice (" +
+                       given[slot] + " and " + text + "): one geometry per slot");
     given[slot] = text;
   }
 }
@@ -187,7 +193,8 @@ uint64_t epoch_of(const std::string& text) {
 // Every check that needs no file (the profile's values and --stall-at
 // against the duration excepted).
 void check(const SensorsOptions& o) {
-  if (o.iface.empty() == o.out.empty()) throw InputError("give exactly one of --iface IFACE and --out FILE.log");
+  if (o.iface.empty() == o.out.empty())
+    throw InputError("give exactly one of --iface IFACE and --out FILE.log");
   if (!o.out.empty()) check_log_iface(o.log_iface);
   if (!o.out.empty() && !o.epoch.empty()) (void)epoch_of(o.epoch);
   if (o.csv.empty()) {
@@ -213,8 +220,9 @@ void run(const SensorsOptions& o) {
     faults.stall_slot = parse_sensor_slot(o.stall);
     const double at = o.stall_at_s.value_or(plan.duration_s / 2.0);
     if (!(at >= 0) || at > plan.duration_s)
-      throw InputError("--stall-at " + seconds_text(at) + ": must lie between 0 and the duration, " +
-                       seconds_text(plan.duration_s) + " s");
+      throw InputError("--stall-at " + seconds_text(at) +
+                       ": must lie between 0 and the duration, " + seconds_text(plan.duration_s) +
+                       " s");
     faults.stall_us = to_us(at);
   }
 
@@ -236,18 +244,20 @@ void run(const SensorsOptions& o) {
     where = "sent on " + o.iface + (o.fast ? " (--fast)" : "");
   }
 
-  const StreamCounts n = run_sensor_stream(plan.cycles, plan.source, faults, [&](const StreamFrame& f) {
-    return log ? log->write(f) : bus->write(f);
-  });
+  const StreamCounts n =
+      run_sensor_stream(plan.cycles, plan.source, faults,
+                        [&](const StreamFrame& f) { return log ? log->write(f) : bus->write(f); });
   if (log) log->finish();
 
   std::ostringstream line;
   line << "kingpin sensors: " << n.written << " frames " << where << " (" << plan.what << "), "
        << n.corrupted << " corrupted, " << n.dropped << " dropped, " << n.stalled << " stalled";
   if (faults.stall_slot >= 0)
-    line << " (" << kSlotNames[faults.stall_slot] << " from " << seconds_text(static_cast<double>(faults.stall_us) * 1e-6) << " s)";
+    line << " (" << kSlotNames[faults.stall_slot] << " from "
+         << seconds_text(static_cast<double>(faults.stall_us) * 1e-6) << " s)";
   if (bus && bus->retries() > 0) line << ", " << bus->retries() << " send retries";
-  if (stop_requested()) line << "; interrupted after " << n.cycles << " of " << plan.cycles << " cycles";
+  if (stop_requested())
+    line << "; interrupted after " << n.cycles << " of " << plan.cycles << " cycles";
   std::cerr << line.str() << '\n';
 }
 
@@ -257,37 +267,48 @@ void add_sensors_command(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<SensorsOptions>();
   CLI::App* cmd = app.add_subcommand(
       "sensors",
-      "Simulate the ride-height (0x120-0x123) and rack (0x130) sensors: E2E-protected frames at the "
+      "Simulate the ride-height (0x120-0x123) and rack (0x130) sensors: E2E-protected frames at "
+      "the "
       "DBC cycle time, to a candump log or live on SocketCAN, with optional faults.");
-  auto* iface = cmd->add_option("--iface", o->iface, "send on this SocketCAN interface, paced in real time");
-  auto* out = cmd->add_option("--out", o->out,
-                              "write a candump -l log instead (canplayer -I FILE vcan0=vcan0 replays it; "
-                              "- for standard output)")
-                  ->transform(output_path());
+  auto* iface =
+      cmd->add_option("--iface", o->iface, "send on this SocketCAN interface, paced in real time");
+  auto* out =
+      cmd->add_option("--out", o->out,
+                      "write a candump -l log instead (canplayer -I FILE vcan0=vcan0 replays it; "
+                      "- for standard output)")
+          ->transform(output_path());
   iface->excludes(out);
-  auto* profile = cmd->add_option("--profile", o->profile,
-                                  "bump: all corners 30 sin(2pi 1.5 t) mm; steer: rack 15 sin(2pi 0.5 t) mm; "
-                                  "lap: heave, roll, pitch and steer combined (see README)")
-                      ->capture_default_str();
-  auto* csv = cmd->add_option("--csv", o->csv,
-                              "your own time series: header time_s,fl_mm,fr_mm,rl_mm,rr_mm,rack_mm, one "
-                              "frame set per row at its time (an empty value: not available)");
+  auto* profile =
+      cmd->add_option("--profile", o->profile,
+                      "bump: all corners 30 sin(2pi 1.5 t) mm; steer: rack 15 sin(2pi 0.5 t) mm; "
+                      "lap: heave, roll, pitch and steer combined (see README)")
+          ->capture_default_str();
+  auto* csv =
+      cmd->add_option("--csv", o->csv,
+                      "your own time series: header time_s,fl_mm,fr_mm,rl_mm,rr_mm,rack_mm, one "
+                      "frame set per row at its time (an empty value: not available)");
   csv->excludes(profile);
   cmd->add_option("--rate", o->rate_hz, "cycles per second (the DBC's 10 ms: 100)")
       ->capture_default_str()
       ->excludes(csv);
-  cmd->add_option("--duration", o->duration_s, "seconds to run (default 10 for a profile, a CSV's last time)");
-  cmd->add_option("--corrupt", o->corrupt, "N frames with a bad CRC, spread evenly")->check(not_negative());
-  cmd->add_option("--drop", o->drop, "N frames not sent (their alive counters still advance), spread evenly")
+  cmd->add_option("--duration", o->duration_s,
+                  "seconds to run (default 10 for a profile, a CSV's last time)");
+  cmd->add_option("--corrupt", o->corrupt, "N frames with a bad CRC, spread evenly")
       ->check(not_negative());
-  auto* stall = cmd->add_option("--stall", o->stall, "FL, FR, RL, RR or RACK: that sensor stops sending");
-  cmd->add_option("--stall-at", o->stall_at_s, "seconds from the start of the stall (default half the duration)")
+  cmd->add_option("--drop", o->drop,
+                  "N frames not sent (their alive counters still advance), spread evenly")
+      ->check(not_negative());
+  auto* stall =
+      cmd->add_option("--stall", o->stall, "FL, FR, RL, RR or RACK: that sensor stops sending");
+  cmd->add_option("--stall-at", o->stall_at_s,
+                  "seconds from the start of the stall (default half the duration)")
       ->needs(stall);
   cmd->add_option("--log-iface", o->log_iface, "interface name written in the log")
       ->capture_default_str()
       ->needs(out);
-  cmd->add_option("--epoch", o->epoch,
-                  "timestamp of the first cycle in the log, seconds (default: the real time at start)")
+  cmd->add_option(
+         "--epoch", o->epoch,
+         "timestamp of the first cycle in the log, seconds (default: the real time at start)")
       ->needs(out);
   cmd->add_option("--seed", o->seed,
                   "place each fault at a pseudo-random frame of its even share of the run "
@@ -295,16 +316,21 @@ void add_sensors_command(CLI::App& app, CommandMode mode) {
       ->check(not_negative());
   cmd->add_flag("--fast", o->fast, "send as fast as possible, without pacing")->needs(iface);
   cmd->add_option("--damper", o->dampers,
-                  "SLOT=GEOMETRY.toml (repeatable, once per slot): that corner's Travel signal carries its damper's "
+                  "SLOT=GEOMETRY.toml (repeatable, once per slot): that corner's Travel signal "
+                  "carries its damper's "
                   "length change from design (longer +, 0.01 mm), from the exact engine at the "
                   "profile's wheel travel and rack (mirrored for FR, RR), for a module configured "
                   "with [sensor] kind = \"damper\"");
   cmd->footer(
-      "Each cycle sends the rack first, then FL, FR, RL, RR. A summary line goes to standard error.\n"
-      "Exit status: 0 done (or stopped by SIGINT/SIGTERM), 1 a bus or write failure, 2 bad options or CSV.");
+      "Each cycle sends the rack first, then FL, FR, RL, RR. A summary line goes to standard "
+      "error.\n"
+      "Exit status: 0 done (or stopped by SIGINT/SIGTERM), 1 a bus or write failure, 2 bad options "
+      "or CSV.");
   cmd->callback([o, mode] {
-    if (mode == CommandMode::run) run(*o);
-    else check(*o);
+    if (mode == CommandMode::run)
+      run(*o);
+    else
+      check(*o);
   });
 }
 

@@ -7,12 +7,12 @@
 #include <vector>
 
 #include "app/cli_ranges.hpp"
-#include "model/geometry_file.hpp"
 #include "common/input_error.hpp"
 #include "common/output_file.hpp"
+#include "model/geometry_file.hpp"
 #include "sweep/sweep.hpp"
-#include "sweep/sweep_engines.hpp"
 #include "sweep/sweep_csv.hpp"
+#include "sweep/sweep_engines.hpp"
 #include "sweep/sweep_plot.hpp"
 #include "sweep/sweep_summary.hpp"
 #include "view/gnuplot_figure.hpp"
@@ -43,8 +43,7 @@ SweepRequest request_from(const SweepOptions& o) {
   q.grid = o.grid;
   if (!o.travel.empty()) q.travel = parse_range(o.travel, "--travel");
   if (!o.rack.empty()) q.rack = parse_range(o.rack, "--rack");
-  if (q.grid && !(q.travel && q.rack))
-    throw InputError("--grid needs both --travel and --rack");
+  if (q.grid && !(q.travel && q.rack)) throw InputError("--grid needs both --travel and --rack");
   check_steps(q.steps, q.grid, 2);
   return q;
 }
@@ -67,23 +66,27 @@ void run(const SweepOptions& o) {
   default_travel(q, file.design);
   // Each row goes to the CSV, the summary and the plot as it is solved.
   std::optional<SweepCsvWriter> rows_out;
-  if (csv) rows_out.emplace(csv->stream());
-  else if (!o.summary) rows_out.emplace(standard_output());
+  if (csv)
+    rows_out.emplace(csv->stream());
+  else if (!o.summary)
+    rows_out.emplace(standard_output());
   std::optional<SweepSummary> summary;
   if (o.summary) summary.emplace(file.design.geometry.points, q);
   std::optional<SweepPlot> drawing;
   if (plot) drawing.emplace(o.geometry, q);
   const Linkage<double> exact = build_linkage(file);  // once: the summary reuses it
-  const EngineSweep sweep = run_sweep(engine, file.design, exact, file.source, q, [&](const SweepRecord& r) {
-    if (rows_out) rows_out->row(r);
-    if (summary) summary->add(r);
-    if (drawing) drawing->add(r);
-  });
+  const EngineSweep sweep =
+      run_sweep(engine, file.design, exact, file.source, q, [&](const SweepRecord& r) {
+        if (rows_out) rows_out->row(r);
+        if (summary) summary->add(r);
+        if (drawing) drawing->add(r);
+      });
   if (sweep.clamped_rows > 0)
     std::cerr << "kingpin: warning: " << sweep.clamped_rows << " of " << sweep.rows
               << " rows lie outside the tables' domain; their values are the domain edge's "
                  "(as the module reports them, with Clamped = 1)\n";
-  if (summary) summary->write(standard_output(), design_point(engine, file.design, exact, file.source, q));
+  if (summary)
+    summary->write(standard_output(), design_point(engine, file.design, exact, file.source, q));
   if (drawing) view::draw_with_gnuplot(drawing->figure(), *plot);
   if (csv) csv->commit();
   if (plot) plot->commit();
@@ -97,8 +100,7 @@ void add_sweep_command(CLI::App& app, CommandMode mode) {
       "sweep",
       "Solve the corner exactly over wheel travel, rack travel or both and write its "
       "characteristics as CSV (columns and sign conventions: docs/conventions.md).");
-  cmd->add_option("geometry", o->geometry, "corner geometry, TOML (see examples/)")
-      ->required();
+  cmd->add_option("geometry", o->geometry, "corner geometry, TOML (see examples/)")->required();
   cmd->add_option("--travel", o->travel,
                   "wheel travel FROM:TO, mm, bump + (write negative ranges as --travel=-60:60); "
                   "default: the file's tables.travel, else -50:50 when --rack is not given");
@@ -127,8 +129,10 @@ void add_sweep_command(CLI::App& app, CommandMode mode) {
       "Exit status: 0 done, 1 output failure, 2 bad geometry or options, 3 a requested pose "
       "cannot be reached (the message names it and the reachable range).");
   cmd->callback([o, mode] {
-    if (mode == CommandMode::run) run(*o);
-    else (void)request_from(*o);
+    if (mode == CommandMode::run)
+      run(*o);
+    else
+      (void)request_from(*o);
   });
 }
 

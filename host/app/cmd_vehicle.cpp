@@ -92,17 +92,21 @@ void add_vehicle_command(CLI::App& app, CommandMode mode) {
   cmd->add_option("--heave", o->heave,
                   "FROM:TO mm, body down (bump) +: the mean wheel travel at the CG's longitudinal "
                   "position (write negative ranges as --heave=-30:30)");
-  cmd->add_option("--roll", o->roll,
-                  "FROM:TO deg of body roll relative to the ground, right side down + (ISO 8855), within +-45");
-  cmd->add_option("--pitch", o->pitch,
-                  "FROM:TO deg of body pitch, nose down +, about the CG's longitudinal position, within +-45");
+  cmd->add_option(
+      "--roll", o->roll,
+      "FROM:TO deg of body roll relative to the ground, right side down + (ISO 8855), within +-45");
+  cmd->add_option(
+      "--pitch", o->pitch,
+      "FROM:TO deg of body pitch, nose down +, about the CG's longitudinal position, within +-45");
   cmd->add_option("--rack", o->rack, "FROM:TO mm of rack travel along [front.rack] axis");
-  cmd->add_option("--steer", o->steer,
-                  "FROM:TO steering-wheel deg, counter-clockwise +, instead of --rack (needs [vehicle] "
-                  "rack_ratio)");
-  cmd->add_option("--steps", o->steps,
-                  "N: rows at FROM + (TO-FROM)*i/N, i = 0..N (1..1000000; with --grid 1..1000, and no more "
-                  "than 1001^2 rows)")
+  cmd->add_option(
+      "--steer", o->steer,
+      "FROM:TO steering-wheel deg, counter-clockwise +, instead of --rack (needs [vehicle] "
+      "rack_ratio)");
+  cmd->add_option(
+         "--steps", o->steps,
+         "N: rows at FROM + (TO-FROM)*i/N, i = 0..N (1..1000000; with --grid 1..1000, and no more "
+         "than 1001^2 rows)")
       ->capture_default_str();
   cmd->add_flag("--grid", o->grid,
                 "every combination of the ranges given, (N+1)^k rows (heave outermost, rack "
@@ -113,17 +117,19 @@ void add_vehicle_command(CLI::App& app, CommandMode mode) {
                   "draw each motion's curves (roll: camber to ground and roll centre; steer: wheel "
                   "angles and Ackermann; heave: camber, toe, track, roll centre; pitch: travel and "
                   "anti-geometry) to FILE.png or FILE.svg (needs gnuplot)");
-  cmd->add_flag("--summary",
-                o->summary,
-                "print each characteristic's value at design and its gradient per unit of every input "
-                "swept, and its min/max (to standard output; the CSV then goes only to -o). Like the CSV "
-                "and --plot, it keeps no row: any number of rows runs in the same memory");
+  cmd->add_flag(
+      "--summary", o->summary,
+      "print each characteristic's value at design and its gradient per unit of every input "
+      "swept, and its min/max (to standard output; the CSV then goes only to -o). Like the CSV "
+      "and --plot, it keeps no row: any number of rows runs in the same memory");
   cmd->footer(
       "Exit status: 0 done, 1 output failure, 2 bad vehicle file or options, 3 a requested pose "
       "cannot be reached (the message names it, the wheel and its reachable range).");
   cmd->callback([o, mode] {
-    if (mode == CommandMode::run) run(*o);
-    else (void)request_from(*o);
+    if (mode == CommandMode::run)
+      run(*o);
+    else
+      (void)request_from(*o);
   });
 }
 

@@ -109,11 +109,10 @@ void Bridge::link_problem(hal::BusStatus status) {
   if (link_bad_ && status == link_status_) return;
   link_bad_ = true;
   link_status_ = status;
-  report_(bus_.last_error() + (status == hal::BusStatus::interface_gone
-                                   ? " (interface gone: reopening when it returns)"
-                                   : status == hal::BusStatus::interface_down
-                                         ? " (interface down: waiting for it)"
-                                         : ""));
+  report_(bus_.last_error() +
+          (status == hal::BusStatus::interface_gone ? " (interface gone: reopening when it returns)"
+           : status == hal::BusStatus::interface_down ? " (interface down: waiting for it)"
+                                                      : ""));
 }
 
 void Bridge::link_ok() {
@@ -133,25 +132,24 @@ const BridgeStats& Bridge::stats() {
 std::string Bridge::summary_line() {
   const BridgeStats& s = stats();
   return printf_string(
-                "frames in %llu (used %llu, rejected %llu), dropped by the kernel %llu, out %llu, "
-                "send errors %llu; latency p50 %llu us, p99 %llu us, max %llu us; %llu turns",
-                static_cast<unsigned long long>(s.rx), static_cast<unsigned long long>(s.used),
-                static_cast<unsigned long long>(s.rejected),
-                static_cast<unsigned long long>(s.dropped_kernel),
-                static_cast<unsigned long long>(s.tx), static_cast<unsigned long long>(s.tx_errors),
-                static_cast<unsigned long long>(s.latency.percentile(0.5)),
-                static_cast<unsigned long long>(s.latency.percentile(0.99)),
-                static_cast<unsigned long long>(s.latency.max()),
-                static_cast<unsigned long long>(s.turns));
+      "frames in %llu (used %llu, rejected %llu), dropped by the kernel %llu, out %llu, "
+      "send errors %llu; latency p50 %llu us, p99 %llu us, max %llu us; %llu turns",
+      static_cast<unsigned long long>(s.rx), static_cast<unsigned long long>(s.used),
+      static_cast<unsigned long long>(s.rejected),
+      static_cast<unsigned long long>(s.dropped_kernel), static_cast<unsigned long long>(s.tx),
+      static_cast<unsigned long long>(s.tx_errors),
+      static_cast<unsigned long long>(s.latency.percentile(0.5)),
+      static_cast<unsigned long long>(s.latency.percentile(0.99)),
+      static_cast<unsigned long long>(s.latency.max()), static_cast<unsigned long long>(s.turns));
 }
 
 void Bridge::write_json(std::ostream& out) {
   const BridgeStats& s = stats();
   out << "{\"rx\": " << s.rx << ", \"used\": " << s.used << ", \"rejected\": " << s.rejected
       << ", \"dropped_kernel\": " << s.dropped_kernel << ", \"tx\": " << s.tx
-      << ", \"tx_errors\": " << s.tx_errors << ", \"latency_us\": {\"p50\": "
-      << s.latency.percentile(0.5) << ", \"p99\": " << s.latency.percentile(0.99)
-      << ", \"max\": " << s.latency.max() << "}}\n";
+      << ", \"tx_errors\": " << s.tx_errors
+      << ", \"latency_us\": {\"p50\": " << s.latency.percentile(0.5)
+      << ", \"p99\": " << s.latency.percentile(0.99) << ", \"max\": " << s.latency.max() << "}}\n";
 }
 
 }  // namespace kingpin::host

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "bridge/bus_clock.hpp"
-#include "hal/can_bus.hpp"
 #include "bridge/latency_histogram.hpp"
+#include "hal/can_bus.hpp"
 #include "module/module.hpp"
 
 namespace kingpin::host {

@@ -60,7 +60,7 @@ class BusClock final : public module::Clock {
   const module::Clock& base_;
   uint64_t start_us_ = 0;
   uint64_t read_us_ = 0;
-  int64_t offset_us_ = 0;  // monotonic - real time
+  int64_t offset_us_ = 0;                  // monotonic - real time
   uint64_t offset_width_us_ = UINT64_MAX;  // of the reading it came from
   uint64_t now_ = 0;
 };

@@ -13,7 +13,8 @@
 namespace kingpin::host {
 namespace {
 
-const char* const kNames[tables::kQuantities] = {"camber", "toe", "caster", "kpi", "scrub", "trail"};
+const char* const kNames[tables::kQuantities] = {"camber", "toe",   "caster",
+                                                 "kpi",    "scrub", "trail"};
 
 bool is_length(int q) { return tables::is_length(tables::quantity_at(q)); }
 
@@ -21,18 +22,23 @@ double budget(int q) { return to_double(tables::budget_of(tables::quantity_at(q)
 
 std::string worst_of(int q, double error, double travel, double rack, const char* check) {
   return printf_string("%s off by %.2e %s (budget %g %s) at travel %.2f mm, rack %.2f mm (%s)",
-                kNames[q], error, is_length(q) ? "mm" : "deg", budget(q), is_length(q) ? "mm" : "deg",
-                travel, rack, check);
+                       kNames[q], error, is_length(q) ? "mm" : "deg", budget(q),
+                       is_length(q) ? "mm" : "deg", travel, rack, check);
 }
 
 }  // namespace
 
 tables::Domain table_domain(const CornerDesign& g) {
-  const Interval travel = g.table_travel.value_or(Interval{-kDefaultTableTravelMm, kDefaultTableTravelMm});
+  const Interval travel =
+      g.table_travel.value_or(Interval{-kDefaultTableTravelMm, kDefaultTableTravelMm});
   const Interval rack = g.table_rack.value_or(Interval{-kDefaultTableRackMm, kDefaultTableRackMm});
   const bool steered = g.steered;
-  return {to_fixed(travel.min), to_fixed(travel.max), steered ? to_fixed(rack.min) : fixed::Fixed(),
-          steered ? to_fixed(rack.max) : fixed::Fixed(), steered, g.sensor};
+  return {to_fixed(travel.min),
+          to_fixed(travel.max),
+          steered ? to_fixed(rack.min) : fixed::Fixed(),
+          steered ? to_fixed(rack.max) : fixed::Fixed(),
+          steered,
+          g.sensor};
 }
 
 bool CornerTablesReport::within_budget() const {
@@ -76,14 +82,17 @@ CornerTablesReport configure_corner_tables(const CornerDesign& g, const Linkage<
       throw InputError(source.path + ": tables: a characteristic at " + std::string(where) +
                        " does not fit the tables' range (|value| < 32768)");
     case module::ConfigureStatus::damper_not_monotonic:
-      throw InputError(source.path + ":" + std::to_string(source.sensor_line) + ": " + source.sensor_prefix +
+      throw InputError(source.path + ":" + std::to_string(source.sensor_line) + ": " +
+                       source.sensor_prefix +
                        "sensor.kind: the damper's length does not change one way with wheel "
                        "travel over the tables' domain (at least " +
                        std::to_string(tables::kMinDamperRatePerMille) +
                        " mm per 1000 mm everywhere), so it cannot stand for the travel: narrow "
-                       "[tables] travel or measure wheel travel" + source.fault_note);
+                       "[tables] travel or measure wheel travel" +
+                       source.fault_note);
     case module::ConfigureStatus::no_damper:  // (the geometry file refuses it first)
-      throw InputError(source.path + ":" + std::to_string(source.sensor_line) + ": " + source.sensor_prefix +
+      throw InputError(source.path + ":" + std::to_string(source.sensor_line) + ": " +
+                       source.sensor_prefix +
                        "sensor.kind: \"damper\" on a corner without a damper" + source.fault_note);
   }
   r.dense = measure_accuracy(exact, *r.tables, samples);

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "model/geometry_file.hpp"
 #include "calibration/table_accuracy.hpp"
+#include "model/geometry_file.hpp"
 #include "module/configure.hpp"
 #include "tables/corner_tables.hpp"
 

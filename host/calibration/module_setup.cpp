@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "common/input_error.hpp"
 #include "calibration/host_tables.hpp"
+#include "common/input_error.hpp"
 #include "module/configure.hpp"
 
 namespace kingpin::host {
@@ -16,9 +16,11 @@ std::unique_ptr<tables::CornerTables> corner_tables(const LoadedCorner& g) {
   return build_corner_tables(g.design, build_linkage(g), g.source);
 }
 
-std::shared_ptr<const tables::CornerTables> build_steered(const LoadedCorner& g, const char* option) {
+std::shared_ptr<const tables::CornerTables> build_steered(const LoadedCorner& g,
+                                                          const char* option) {
   if (!g.design.steered)
-    throw InputError(g.source.path + ": [" + g.source.hardpoints_prefix + "rack]: missing table: " + option +
+    throw InputError(g.source.path + ": [" + g.source.hardpoints_prefix +
+                     "rack]: missing table: " + option +
                      " takes a steered corner (give its rack axis; an unsteered corner goes "
                      "to --rear)");
   return corner_tables(g);
@@ -27,7 +29,8 @@ std::shared_ptr<const tables::CornerTables> build_steered(const LoadedCorner& g,
 }  // namespace
 
 ModuleTables build_module_tables(const CornerFiles& f) {
-  if (f.front.empty()) throw InputError("--front: a front corner geometry is required (or --car CAR.toml)");
+  if (f.front.empty())
+    throw InputError("--front: a front corner geometry is required (or --car CAR.toml)");
   if (f.rear.empty() && !f.rear_right.empty())
     throw InputError("--rr needs --rear (the rear-left corner)");
   CornerGeometries g;
@@ -54,7 +57,8 @@ ModuleTables build_module_tables(const CornerGeometries& g) {
 }
 
 void ModuleTables::apply(module::Module& m) const {
-  for (int i = 0; i < 4; ++i) m.set_corner(static_cast<can::Corner>(i), corner[static_cast<size_t>(i)].get());
+  for (int i = 0; i < 4; ++i)
+    m.set_corner(static_cast<can::Corner>(i), corner[static_cast<size_t>(i)].get());
   m.set_geometry_id(geometry_id);
   if (!m.set_vehicle(vehicle.get()))  // attach_vehicle() checked it
     throw std::logic_error("the module refused the car's geometry");

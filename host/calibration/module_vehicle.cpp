@@ -2,9 +2,9 @@
 
 #include <memory>
 
+#include "calibration/car_tables.hpp"
 #include "common/fixed_convert.hpp"
 #include "common/input_error.hpp"
-#include "calibration/car_tables.hpp"
 #include "module/configure.hpp"
 
 namespace kingpin::host {
@@ -24,8 +24,10 @@ void attach_vehicle(ModuleTables& tables, const Car& car) {
   const std::optional<module::VehicleGeometry> v = module_vehicle(car);
   if (!v) return;
   if (!module::usable(*v))
-    throw InputError(car.path + ": the front axle must be ahead of the rear and every wheel off the centre line "
-                                "for camber to the road");
+    throw InputError(
+        car.path +
+        ": the front axle must be ahead of the rear and every wheel off the centre line "
+        "for camber to the road");
   tables.vehicle = std::make_shared<const module::VehicleGeometry>(*v);
   tables.geometry_id = module::vehicle_id(*v, tables.geometry_id);
 }

@@ -3,30 +3,65 @@
 #include <cctype>
 #include <cstdio>
 
-#include "fixed/fixed.hpp"
 #include "common/printf_string.hpp"
+#include "fixed/fixed.hpp"
 
 namespace kingpin::host {
 
 const char* const kTableQuantityNames[tables::kQuantities] = {"camber", "toe",   "caster",
-                                                         "kpi",    "scrub", "trail"};
-const char* const kTableQuantityUnits[tables::kQuantities] = {"deg", "deg", "deg", "deg", "mm", "mm"};
+                                                              "kpi",    "scrub", "trail"};
+const char* const kTableQuantityUnits[tables::kQuantities] = {"deg", "deg", "deg",
+                                                              "deg", "mm",  "mm"};
 
 namespace {
 
 // C++17's keywords and alternative tokens, and the names the header itself
 // uses in kingpin::rom: none of them can name the tables.
-const char* const kTakenNames[] = {
-    "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
-    "case", "catch", "char", "char16_t", "char32_t", "class", "compl", "const", "constexpr",
-    "const_cast", "continue", "decltype", "default", "delete", "do", "double", "dynamic_cast",
-    "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
-    "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
-    "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register",
-    "reinterpret_cast", "return", "short", "signed", "sizeof", "static", "static_assert",
-    "static_cast", "struct", "switch", "template", "this", "thread_local", "throw", "true", "try",
-    "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
-    "wchar_t", "while", "xor", "xor_eq", "kingpin", "rom", "tables", "fixed", "uint16_t"};
+const char* const kTakenNames[] = {"alignas",      "alignof",
+                                   "and",          "and_eq",
+                                   "asm",          "auto",
+                                   "bitand",       "bitor",
+                                   "bool",         "break",
+                                   "case",         "catch",
+                                   "char",         "char16_t",
+                                   "char32_t",     "class",
+                                   "compl",        "const",
+                                   "constexpr",    "const_cast",
+                                   "continue",     "decltype",
+                                   "default",      "delete",
+                                   "do",           "double",
+                                   "dynamic_cast", "else",
+                                   "enum",         "explicit",
+                                   "export",       "extern",
+                                   "false",        "float",
+                                   "for",          "friend",
+                                   "goto",         "if",
+                                   "inline",       "int",
+                                   "long",         "mutable",
+                                   "namespace",    "new",
+                                   "noexcept",     "not",
+                                   "not_eq",       "nullptr",
+                                   "operator",     "or",
+                                   "or_eq",        "private",
+                                   "protected",    "public",
+                                   "register",     "reinterpret_cast",
+                                   "return",       "short",
+                                   "signed",       "sizeof",
+                                   "static",       "static_assert",
+                                   "static_cast",  "struct",
+                                   "switch",       "template",
+                                   "this",         "thread_local",
+                                   "throw",        "true",
+                                   "try",          "typedef",
+                                   "typeid",       "typename",
+                                   "union",        "unsigned",
+                                   "using",        "virtual",
+                                   "void",         "volatile",
+                                   "wchar_t",      "while",
+                                   "xor",          "xor_eq",
+                                   "kingpin",      "rom",
+                                   "tables",       "fixed",
+                                   "uint16_t"};
 
 }  // namespace
 
@@ -63,9 +98,7 @@ std::string rom_identifier_from(const std::string& path, const std::string& suff
 
 namespace {
 
-std::string raw(fixed::Fixed v) {
-  return "F::from_raw(" + std::to_string(v.raw()) + ")";
-}
+std::string raw(fixed::Fixed v) { return "F::from_raw(" + std::to_string(v.raw()) + ")"; }
 
 // `s` (file names) as text for a // comment: printable ASCII stands for
 // itself, except % and the backslash (which could splice the next line
@@ -89,12 +122,13 @@ std::string comment_text(const std::string& s) {
 // `arguments`: what `kingpin tables` was given for the corner ("FILE" or
 // "--car CAR --corner fr"); `source`: the corner, for the comment.
 void write_rom_header(std::ostream& out, const std::string& name, const std::string& arguments,
-              const std::string& source, const tables::CornerTables& t, uint16_t id) {
+                      const std::string& source, const tables::CornerTables& t, uint16_t id) {
   const tables::Domain& d = t.domain;
   const std::string hex = printf_string("0x%04X", static_cast<unsigned>(id));
-  out << "// Generated by `kingpin tables " << comment_text(arguments) << " --emit-cpp`. Do not edit: "
-      << "regenerate.\n// The real-time tables of " << comment_text(source) << ", GeometryId " << hex
-      << ", for ROM.\n#pragma once\n\n#include \"tables/corner_tables.hpp\"\n\n"
+  out << "// Generated by `kingpin tables " << comment_text(arguments)
+      << " --emit-cpp`. Do not edit: "
+      << "regenerate.\n// The real-time tables of " << comment_text(source) << ", GeometryId "
+      << hex << ", for ROM.\n#pragma once\n\n#include \"tables/corner_tables.hpp\"\n\n"
       << "namespace kingpin::rom {\n\n"
       << "inline constexpr uint16_t " << name << "_geometry_id = " << hex << ";\n\n"
       << "inline constexpr tables::CornerTables " << name << " = [] {\n"
@@ -109,8 +143,8 @@ void write_rom_header(std::ostream& out, const std::string& name, const std::str
       << "      " << raw(t.inv_travel_step) << ", " << raw(t.inv_rack_step) << ",\n"
       << "      {";
   for (int q = 0; q < tables::kQuantities; ++q) {
-    out << (q ? ",\n       " : "") << "{  // " << kTableQuantityNames[q] << ", B-spline coefficients, Q15.16 "
-        << kTableQuantityUnits[q] << "\n";
+    out << (q ? ",\n       " : "") << "{  // " << kTableQuantityNames[q]
+        << ", B-spline coefficients, Q15.16 " << kTableQuantityUnits[q] << "\n";
     for (int j = 0; j < tables::kRackCoefficients; ++j) {
       out << "        {";
       for (int i = 0; i < tables::kTravelCoefficients; ++i)
@@ -120,12 +154,13 @@ void write_rom_header(std::ostream& out, const std::string& name, const std::str
   }
   out << "},\n      " << t.budget_use_permille << ",\n";
   const tables::DamperTable& dt = t.damper;
-  out << "      {" << raw(dt.length_min) << ", " << raw(dt.length_max) << ", " << raw(dt.length_step)
-      << ", " << raw(dt.inv_length_step) << ", " << raw(dt.rack_step) << ", "
+  out << "      {" << raw(dt.length_min) << ", " << raw(dt.length_max) << ", "
+      << raw(dt.length_step) << ", " << raw(dt.inv_length_step) << ", " << raw(dt.rack_step) << ", "
       << raw(dt.inv_rack_step) << ",  // the damper table: travel, Q15.16 mm\n       {";
   for (int j = 0; j < tables::kDamperRackCoefficients; ++j) {
     out << (j ? ",\n        " : "") << "{";
-    for (int i = 0; i < tables::kDamperCoefficients; ++i) out << (i ? ", " : "") << dt.coefficients[j][i];
+    for (int i = 0; i < tables::kDamperCoefficients; ++i)
+      out << (i ? ", " : "") << dt.coefficients[j][i];
     out << "}";
   }
   out << "}},\n      {{  // the contact point: x, y - travel, z, Q8.7 mm at every other node\n";
@@ -133,13 +168,13 @@ void write_rom_header(std::ostream& out, const std::string& name, const std::str
     out << (q ? ",\n" : "") << "        {";
     for (int j = 0; j < tables::kContactRackNodes; ++j) {
       out << (j ? ",\n         " : "") << "{";
-      for (int i = 0; i < tables::kContactNodes; ++i) out << (i ? ", " : "") << t.contact.node[q][j][i];
+      for (int i = 0; i < tables::kContactNodes; ++i)
+        out << (i ? ", " : "") << t.contact.node[q][j][i];
       out << "}";
     }
     out << "}";
   }
   out << "}}};\n}();\n\n}  // namespace kingpin::rom\n";
 }
-
 
 }  // namespace kingpin::host

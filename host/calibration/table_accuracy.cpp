@@ -4,11 +4,11 @@
 #include <cstdio>
 
 #include "common/fixed_convert.hpp"
-#include "kinematics/characteristics.hpp"
-#include "kinematics/solver.hpp"
 #include "common/math_double.hpp"
 #include "common/printf_string.hpp"
 #include "common/unreachable_error.hpp"
+#include "kinematics/characteristics.hpp"
+#include "kinematics/solver.hpp"
 
 namespace kingpin::host {
 
@@ -39,8 +39,9 @@ void note(TableAccuracy& acc, const tables::Estimate& e, const double (&exact)[t
 void march_or_throw(const Linkage<double>& k, Pose<double>& pose, const Target<double>& from,
                     const Target<double>& to) {
   if (march(k, pose, from, to).status != SolveStatus::ok) {
-    throw UnreachableError(printf_string("tables: the accuracy check cannot solve travel %.3f mm, rack %.3f mm",
-                  to.travel, to.rack));
+    throw UnreachableError(
+        printf_string("tables: the accuracy check cannot solve travel %.3f mm, rack %.3f mm",
+                      to.travel, to.rack));
   }
 }
 
@@ -82,8 +83,10 @@ TableAccuracy measure_accuracy(const Linkage<double>& k, const tables::CornerTab
         tables::estimate_reading_into(t, to_fixed(length), to_fixed(next.rack), e);
         note(acc, e, exact, next);
         bool clamped = false;
-        const double travel = to_double(tables::wheel_travel(t, to_fixed(length), to_fixed(next.rack), clamped));
-        acc.damper_travel_error = std::fmax(acc.damper_travel_error, std::fabs(travel - next.travel));
+        const double travel =
+            to_double(tables::wheel_travel(t, to_fixed(length), to_fixed(next.rack), clamped));
+        acc.damper_travel_error =
+            std::fmax(acc.damper_travel_error, std::fabs(travel - next.travel));
         ++acc.damper_samples;
       }
     }

@@ -3,8 +3,8 @@
 // for a damper sensor from both the travel and the damper's length.
 #pragma once
 
-#include "model/geometry_file.hpp"
 #include "kinematics/linkage.hpp"
+#include "model/geometry_file.hpp"
 #include "tables/corner_tables.hpp"
 
 namespace kingpin::host {

@@ -13,7 +13,9 @@ constexpr size_t kChunk = 1 << 16;
 constexpr size_t kMaxLine = 4096;  // a CAN FD line of 64 bytes with every option is under 400
 
 // A byte no text log holds: control characters but tab, CR and LF.
-bool binary_byte(unsigned char c) { return (c < 0x20 && c != '\t' && c != '\r' && c != '\n') || c == 0x7F; }
+bool binary_byte(unsigned char c) {
+  return (c < 0x20 && c != '\t' && c != '\r' && c != '\n') || c == 0x7F;
+}
 
 struct Magic {
   std::string_view bytes;
@@ -28,11 +30,14 @@ const Magic kMagics[] = {
     {"\xA1\xB2\xC3\xD4", "this is a pcap capture (binary); log with candump -l"},
     {"\x4D\x3C\xB2\xA1", "this is a pcap capture (binary); log with candump -l"},
     {"\xA1\xB2\x3C\x4D", "this is a pcap capture (binary); log with candump -l"},
-    {std::string_view("\x0A\x0D\x0D\x0A", 4), "this is a pcapng capture (binary); log with candump -l"},
+    {std::string_view("\x0A\x0D\x0D\x0A", 4),
+     "this is a pcapng capture (binary); log with candump -l"},
     {"MDF     ", "this is an ASAM MDF measurement file (binary); export it as ASC"},
     {"\x1F\x8B", "this is gzip-compressed: decompress it first"},
     {"PK\x03\x04", "this is a ZIP archive"},
-    {"\x7F" "ELF", "this is a program (ELF)"},
+    {"\x7F"
+     "ELF",
+     "this is a program (ELF)"},
     {"%PDF", "this is a PDF document"},
     {"\xFF\xFE", "this is UTF-16 text: convert it to UTF-8"},
     {"\xFE\xFF", "this is UTF-16 text: convert it to UTF-8"},
@@ -41,8 +46,8 @@ const Magic kMagics[] = {
 }  // namespace
 
 struct CandumpReader::State {
-  std::string buffer;      // read ahead from the stream
-  size_t at = 0;           // next unread byte of buffer
+  std::string buffer;  // read ahead from the stream
+  size_t at = 0;       // next unread byte of buffer
   bool eof = false;
   std::string long_line;   // a line split over two chunks
   bool any_chunk = false;  // the first chunk was read (and checked for magic numbers)
@@ -63,8 +68,10 @@ bool CandumpReader::read_line(std::string_view& line) {
       const char* from = s.buffer.data() + s.at;
       const size_t left = s.buffer.size() - s.at;
       // A search of the read buffer, not of a C string (no terminator to keep).
-      const void* nl = std::memchr(from, '\n', left);  // NOLINT(bugprone-not-null-terminated-result)
-      const size_t len = nl != nullptr ? static_cast<size_t>(static_cast<const char*>(nl) - from) : left;
+      const void* nl =
+          std::memchr(from, '\n', left);  // NOLINT(bugprone-not-null-terminated-result)
+      const size_t len =
+          nl != nullptr ? static_cast<size_t>(static_cast<const char*>(nl) - from) : left;
       if (s.long_line.size() + len > kMaxLine) {
         ++line_;
         fail("a line longer than " + std::to_string(kMaxLine) + " characters: not a CAN log");
@@ -126,7 +133,8 @@ bool CandumpReader::next(LogFrame& out) {
   State& s = *state_;
   std::string_view line;
   while (read_line(line)) {
-    if (line_ == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // a UTF-8 byte-order mark
+    if (line_ == 1 && line.substr(0, 3) == "\xEF\xBB\xBF")
+      line.remove_prefix(3);  // a UTF-8 byte-order mark
     try {
       if (format_ == LogFormat::unknown) {
         format_ = detect_log_format(line);
@@ -134,10 +142,17 @@ bool CandumpReader::next(LogFrame& out) {
       }
       bool frame = false;
       switch (format_) {
-        case LogFormat::candump_log: frame = parse_candump_log_line(line, out); break;
-        case LogFormat::candump_output: frame = parse_candump_output_line(line, s.output, out); break;
-        case LogFormat::vector_asc: frame = parse_asc_line(line, s.asc, out); break;
-        case LogFormat::unknown: break;
+        case LogFormat::candump_log:
+          frame = parse_candump_log_line(line, out);
+          break;
+        case LogFormat::candump_output:
+          frame = parse_candump_output_line(line, s.output, out);
+          break;
+        case LogFormat::vector_asc:
+          frame = parse_asc_line(line, s.asc, out);
+          break;
+        case LogFormat::unknown:
+          break;
       }
       skipped_ = s.asc.skipped;
       if (frame) return true;
@@ -154,8 +169,9 @@ void CandumpReader::fail(const std::string& message) const {
 
 std::string format_log_time(uint64_t time_us) {
   char buf[40];  // at most 20 + 1 + 6 characters: never cut
-  (void)std::snprintf(buf, sizeof buf, "%010llu.%06llu", static_cast<unsigned long long>(time_us / 1000000u),
-                static_cast<unsigned long long>(time_us % 1000000u));
+  (void)std::snprintf(buf, sizeof buf, "%010llu.%06llu",
+                      static_cast<unsigned long long>(time_us / 1000000u),
+                      static_cast<unsigned long long>(time_us % 1000000u));
   return buf;
 }
 

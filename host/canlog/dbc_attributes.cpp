@@ -66,13 +66,15 @@ void read_attribute(DbcBuild& b, const DbcStatement& s) {
     b.signal_long_names.push_back(std::move(p));
     return;
   }
-  if (!c.next_is_word() || c.peek().text != "BO_") return;  // network, node, other signal attributes: not used
+  if (!c.next_is_word() || c.peek().text != "BO_")
+    return;  // network, node, other signal attributes: not used
   c.skip();
   const uint32_t raw_id = read_raw_id(c);
   b.message_attributes[raw_id][name] = read_value(c);
 }
 
-std::optional<std::string> message_attribute(const DbcBuild& b, uint32_t raw_id, const std::string& name) {
+std::optional<std::string> message_attribute(const DbcBuild& b, uint32_t raw_id,
+                                             const std::string& name) {
   const AttributeValue* v = nullptr;
   const auto m = b.message_attributes.find(raw_id);
   if (m != b.message_attributes.end()) {

@@ -66,10 +66,10 @@ struct DbcBuild {
   DbcFile& dbc;
   std::map<uint32_t, size_t> by_raw_id;  // the DBC's ID (extended flag included) -> index
   std::map<std::string, size_t> by_name;
-  std::vector<int> problem_line;         // per message: the line of its warning
+  std::vector<int> problem_line;  // per message: the line of its warning
   std::vector<std::unordered_map<std::string, int>> signals_by_name;  // per message: name -> index
-  int current = -1;                      // the message SG_ lines belong to
-  bool skip_signals = false;             // after VECTOR__INDEPENDENT_SIG_MSG or an unreadable BO_
+  int current = -1;           // the message SG_ lines belong to
+  bool skip_signals = false;  // after VECTOR__INDEPENDENT_SIG_MSG or an unreadable BO_
   std::map<std::string, AttributeDefinition> message_attribute_defs;
   std::map<std::string, AttributeValue> attribute_defaults;
   std::map<uint32_t, std::map<std::string, AttributeValue>> message_attributes;
@@ -78,7 +78,7 @@ struct DbcBuild {
   std::vector<PendingChoices> choices;
   std::vector<PendingLongName> signal_long_names;
   std::vector<std::pair<int, std::string>> file_warnings;  // (line, text)
-  int dbc_statements = 0;  // VERSION, NS_, BU_, BO_, ... seen
+  int dbc_statements = 0;                                  // VERSION, NS_, BU_, BO_, ... seen
 
   explicit DbcBuild(DbcFile& file) : dbc(file) {}
   // The message the DBC calls `raw_id`; nullptr if there is none.
@@ -116,7 +116,8 @@ void read_attribute_default(DbcBuild& b, const DbcStatement& s);
 void read_attribute(DbcBuild& b, const DbcStatement& s);
 // A message attribute's value after BA_ and BA_DEF_DEF_, ENUM indexes as
 // their labels; nullopt when neither gives one.
-std::optional<std::string> message_attribute(const DbcBuild& b, uint32_t raw_id, const std::string& name);
+std::optional<std::string> message_attribute(const DbcBuild& b, uint32_t raw_id,
+                                             const std::string& name);
 // VAL_, SIG_VALTYPE_, SG_MUL_VAL_ (dbc_values.cpp).
 void read_value_descriptions(DbcBuild& b, const DbcStatement& s);
 void read_value_type(DbcBuild& b, const DbcStatement& s);
@@ -125,6 +126,7 @@ void read_multiplex_values(DbcBuild& b, const DbcStatement& s);
 // layouts and value tables applied and checked (dbc_finish.cpp).
 void finish_dbc(DbcBuild& b);
 // Multiplexors resolved for one message (dbc_multiplex.cpp).
-void resolve_multiplexing(DbcBuild& b, DbcMessage& m, const std::vector<const PendingMultiplex*>& entries);
+void resolve_multiplexing(DbcBuild& b, DbcMessage& m,
+                          const std::vector<const PendingMultiplex*>& entries);
 
 }  // namespace kingpin::host

@@ -19,9 +19,9 @@ using Reader = void (*)(DbcBuild&, const DbcStatement&);
 
 struct Section {
   const char* keyword;
-  Reader read;        // nullptr: read past
-  bool defines;       // proves the file is a DBC
-  bool per_message;   // a statement it cannot read spoils the message it names
+  Reader read;       // nullptr: read past
+  bool defines;      // proves the file is a DBC
+  bool per_message;  // a statement it cannot read spoils the message it names
 };
 
 const Section kSections[] = {
@@ -51,7 +51,8 @@ DbcMessage* named_message(DbcBuild& b, const DbcStatement& s) {
   const DbcToken* t = s.begin;
   if (s.keyword == "BA_") {
     // Only the attributes kingpin decodes by spoil a message.
-    if (t == s.end || t->kind != TokenKind::string || (t->text != "VFrameFormat" && t->text != kE2eAttribute))
+    if (t == s.end || t->kind != TokenKind::string ||
+        (t->text != "VFrameFormat" && t->text != kE2eAttribute))
       return nullptr;
     while (t != s.end && !t->is_word("BO_")) ++t;
     if (t != s.end) ++t;
@@ -142,9 +143,10 @@ DbcFile parse_dbc(const std::string& text, const std::string& name) {
       if (++unknown <= kUnknownWarnings) {
         const int last = last_line(s);
         b.warn(s.line, "'" + printable(s.keyword) + "' is no DBC statement; " +
-                           (last == s.line ? std::string("the line is skipped")
-                                           : "lines " + std::to_string(s.line) + ".." + std::to_string(last) +
-                                                 " are skipped, up to the next DBC statement"));
+                           (last == s.line
+                                ? std::string("the line is skipped")
+                                : "lines " + std::to_string(s.line) + ".." + std::to_string(last) +
+                                      " are skipped, up to the next DBC statement"));
       }
       continue;
     }
@@ -164,7 +166,8 @@ DbcFile parse_dbc(const std::string& text, const std::string& name) {
   }
   if (unknown > kUnknownWarnings)
     b.warn(statements.empty() ? 0 : statements.back().line,
-           std::to_string(unknown - kUnknownWarnings) + " more lines that are no DBC statement were skipped");
+           std::to_string(unknown - kUnknownWarnings) +
+               " more lines that are no DBC statement were skipped");
   if (b.dbc_statements == 0)
     throw InputError(name + ": not a DBC file (no VERSION, NS_, BU_ or BO_ statement)");
   finish_dbc(b);

@@ -56,7 +56,7 @@ struct DbcSignal {
   std::string unit;
   // Multiplexing: `multiplexor` names the signal whose raw value selects
   // this one (empty: always present), and `mux_ranges` the values that do.
-  bool is_multiplexor = false;  // M or mNM
+  bool is_multiplexor = false;        // M or mNM
   std::optional<uint64_t> mux_value;  // N of mN or mNM, as written
   std::string multiplexor;
   int multiplexor_index = -1;  // the multiplexor's index in DbcMessage::signals
@@ -71,9 +71,9 @@ struct DbcMessage {
   uint32_t id = 0;  // without the DBC's extended flag (bit 31)
   bool extended = false;
   std::string name;
-  int dlc = 0;      // the message's length in bytes, 0..64
-  bool fd = false;  // VFrameFormat StandardCAN_FD / ExtendedCAN_FD
-  bool e2e = false; // kingpin's E2E rules apply (see frame_decoder.hpp)
+  int dlc = 0;              // the message's length in bytes, 0..64
+  bool fd = false;          // VFrameFormat StandardCAN_FD / ExtendedCAN_FD
+  bool e2e = false;         // kingpin's E2E rules apply (see frame_decoder.hpp)
   int counter_signal = -1;  // with e2e: the indexes of its Counter and CRC in `signals`
   int crc_signal = -1;
   std::vector<DbcSignal> signals;
@@ -88,12 +88,13 @@ struct DbcMessage {
 // the signals it selects (by multiplexor_index), in one pass: each signal
 // is placed once, each chain walked only up to a signal already placed.
 // False when multiplexors form a loop; `in_loop` is then a signal on it.
-bool multiplexors_first(const std::vector<DbcSignal>& signals, std::vector<int>& order, int& in_loop);
+bool multiplexors_first(const std::vector<DbcSignal>& signals, std::vector<int>& order,
+                        int& in_loop);
 
 struct DbcFile {
   std::string path;
-  std::vector<DbcMessage> messages;  // in file order
-  std::vector<std::string> warnings; // "FILE:LINE: ...", in file order
+  std::vector<DbcMessage> messages;   // in file order
+  std::vector<std::string> warnings;  // "FILE:LINE: ...", in file order
   const DbcMessage* find(uint32_t id, bool extended) const;
   const DbcMessage* find(const std::string& name) const;
 };

@@ -28,9 +28,10 @@ void apply_value_types(DbcBuild& b) {
     }
     const int bits = p.type == 1 ? 32 : 64;
     if (s->length != bits) {
-      b.problem(*m, p.line, "signal " + printable(s->name) + " is a " + (p.type == 1 ? "float" : "double") + " (SIG_VALTYPE_ " +
-                                std::to_string(p.type) + ") of " + std::to_string(s->length) + " bits, not " +
-                                std::to_string(bits));
+      b.problem(*m, p.line,
+                "signal " + printable(s->name) + " is a " + (p.type == 1 ? "float" : "double") +
+                    " (SIG_VALTYPE_ " + std::to_string(p.type) + ") of " +
+                    std::to_string(s->length) + " bits, not " + std::to_string(bits));
       continue;
     }
     s->type = p.type == 1 ? ValueType::float32 : ValueType::float64;
@@ -43,20 +44,21 @@ void apply_multiplexing(DbcBuild& b) {
     if (DbcMessage* m = b.message(p.raw_id)) by_message[m].push_back(&p);
   for (DbcMessage& m : b.dbc.messages) {
     const auto it = by_message.find(&m);
-    resolve_multiplexing(b, m, it == by_message.end() ? std::vector<const PendingMultiplex*>{} : it->second);
+    resolve_multiplexing(
+        b, m, it == by_message.end() ? std::vector<const PendingMultiplex*>{} : it->second);
   }
 }
 
 bool truthy(const std::string& v) {
-  if (all_digits(v))
-    return v.find_first_not_of('0') != std::string::npos;
+  if (all_digits(v)) return v.find_first_not_of('0') != std::string::npos;
   return v == "Yes" || v == "yes" || v == "True" || v == "true";
 }
 
 bool is_kingpin_id(const DbcMessage& m) {
   if (m.extended) return false;
   for (int i = 0; i < can::kMessageCount; ++i)
-    if (m.id >= can::kMessages[i].id && m.id < can::kMessages[i].id + can::kMessages[i].count) return true;
+    if (m.id >= can::kMessages[i].id && m.id < can::kMessages[i].id + can::kMessages[i].count)
+      return true;
   return false;
 }
 
@@ -90,8 +92,8 @@ void apply_attributes(DbcBuild& b) {
     // (no BA_DEF_, or one of type INT or HEX, as cantools' fd_test_int.dbc)
     // in Vector's ENUM order: 14 StandardCAN_FD, 15 ExtendedCAN_FD.
     const auto def = b.message_attribute_defs.find("VFrameFormat");
-    const bool numeric =
-        def == b.message_attribute_defs.end() || def->second.type == "INT" || def->second.type == "HEX";
+    const bool numeric = def == b.message_attribute_defs.end() || def->second.type == "INT" ||
+                         def->second.type == "HEX";
     m.fd = format && ((format->size() > 3 && format->compare(format->size() - 3, 3, "_FD") == 0) ||
                       (numeric && (*format == "14" || *format == "15")));
     if (e2e_defined) {
@@ -99,10 +101,11 @@ void apply_attributes(DbcBuild& b) {
       m.e2e = marked && truthy(*marked);
       if (m.e2e && !kingpin_e2e_layout(b, m)) {
         m.e2e = false;
-        b.warn(m.line, "message " + printable(m.name) + " is marked " + kE2eAttribute +
-                           " but has no Counter at 48|4 and CRC at 56|8 (Intel, unsigned integers, not "
-                           "multiplexed) in 8 bytes: "
-                           "its E2E checks are off");
+        b.warn(m.line,
+               "message " + printable(m.name) + " is marked " + kE2eAttribute +
+                   " but has no Counter at 48|4 and CRC at 56|8 (Intel, unsigned integers, not "
+                   "multiplexed) in 8 bytes: "
+                   "its E2E checks are off");
       }
     } else {
       // A DBC that does not define the attribute (an older kingpin.dbc):
@@ -116,9 +119,10 @@ void check_layouts(DbcBuild& b) {
   for (DbcMessage& m : b.dbc.messages)
     for (const DbcSignal& s : m.signals)
       if (!signal_fits(s, m.dlc)) {
-        b.problem(m, s.line, "signal " + printable(s.name) + ": bits " + std::to_string(s.start) + "|" + std::to_string(s.length) +
-                                 "@" + (s.intel ? "1" : "0") + " lie outside the message's " + std::to_string(m.dlc) +
-                                 " bytes");
+        b.problem(m, s.line,
+                  "signal " + printable(s.name) + ": bits " + std::to_string(s.start) + "|" +
+                      std::to_string(s.length) + "@" + (s.intel ? "1" : "0") +
+                      " lie outside the message's " + std::to_string(m.dlc) + " bytes");
         break;
       }
 }
@@ -133,7 +137,8 @@ void apply_choices(DbcBuild& b) {
     for (const auto& [value, name] : p.entries) {
       // The key is the raw's 64-bit pattern: a negative value of a signed
       // signal wraps as signal_raw() sign-extends it.
-      if (s->is_signed ? (value < -two63 || value >= two63) : (value < 0 || value >= two64)) continue;
+      if (s->is_signed ? (value < -two63 || value >= two63) : (value < 0 || value >= two64))
+        continue;
       const mpz_class pattern = value < 0 ? mpz_class(value + two64) : value;
       uint64_t key = 0;
       mpz_export(&key, nullptr, 1, sizeof key, 0, 0, pattern.get_mpz_t());
@@ -157,7 +162,8 @@ void apply_long_names(DbcBuild& b) {
       m.name = it->second.text;
     else
       b.problem(m, it->second.line,
-                std::string("its long name (") + kMessageLongName + ") '" + printable(it->second.text) + "'" + rule);
+                std::string("its long name (") + kMessageLongName + ") '" +
+                    printable(it->second.text) + "'" + rule);
   }
   std::vector<char> renamed(b.dbc.messages.size(), 0);
   for (const PendingLongName& p : b.signal_long_names) {
@@ -165,8 +171,9 @@ void apply_long_names(DbcBuild& b) {
     DbcSignal* s = m != nullptr ? b.signal(*m, p.signal) : nullptr;
     if (s == nullptr || p.long_name.empty()) continue;
     if (!is_dbc_identifier(p.long_name)) {
-      b.problem(*m, p.line, "signal " + printable(s->name) + ": its long name (" + kSignalLongName + ") '" +
-                                printable(p.long_name) + "'" + rule);
+      b.problem(*m, p.line,
+                "signal " + printable(s->name) + ": its long name (" + kSignalLongName + ") '" +
+                    printable(p.long_name) + "'" + rule);
       continue;
     }
     s->name = p.long_name;
@@ -178,15 +185,20 @@ void apply_long_names(DbcBuild& b) {
     DbcMessage& m = b.dbc.messages[i];
     const auto first = message_names.emplace(m.name, &m);
     if (!first.second)
-      b.problem(m, m.line, "the name is also used by the message of line " + std::to_string(first.first->second->line));
+      b.problem(m, m.line,
+                "the name is also used by the message of line " +
+                    std::to_string(first.first->second->line));
     if (renamed[i] == 0) continue;
     std::unordered_map<std::string, const DbcSignal*> names;
     for (DbcSignal& s : m.signals) {
-      if (s.multiplexor_index >= 0) s.multiplexor = m.signals[static_cast<size_t>(s.multiplexor_index)].name;
+      if (s.multiplexor_index >= 0)
+        s.multiplexor = m.signals[static_cast<size_t>(s.multiplexor_index)].name;
       const auto taken = names.emplace(s.name, &s);
       if (!taken.second)
-        b.problem(m, s.line, "signals of lines " + std::to_string(taken.first->second->line) + " and " + std::to_string(s.line) +
-                                 " have one name, " + printable(s.name) + " (" + kSignalLongName + ")");
+        b.problem(m, s.line,
+                  "signals of lines " + std::to_string(taken.first->second->line) + " and " +
+                      std::to_string(s.line) + " have one name, " + printable(s.name) + " (" +
+                      kSignalLongName + ")");
     }
   }
 }
@@ -206,12 +218,15 @@ void finish_dbc(DbcBuild& b) {
     const DbcMessage& m = b.dbc.messages[i];
     if (m.decoded()) continue;
     char id[16];  // "0x" and at most eight hex digits
-    (void)std::snprintf(id, sizeof id, m.extended ? "0x%08X" : "0x%03X", static_cast<unsigned>(m.id));
-    all.emplace_back(b.problem_line[i], "message " + printable(m.name) + " (" + id + "): " + m.unsupported +
-                                            "; its frames are listed, not decoded");
+    (void)std::snprintf(id, sizeof id, m.extended ? "0x%08X" : "0x%03X",
+                        static_cast<unsigned>(m.id));
+    all.emplace_back(b.problem_line[i], "message " + printable(m.name) + " (" + id + "): " +
+                                            m.unsupported + "; its frames are listed, not decoded");
   }
-  std::stable_sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  for (const auto& [line, text] : all) b.dbc.warnings.push_back(b.dbc.path + ":" + std::to_string(line) + ": " + text);
+  std::stable_sort(all.begin(), all.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [line, text] : all)
+    b.dbc.warnings.push_back(b.dbc.path + ":" + std::to_string(line) + ": " + text);
 }
 
 }  // namespace kingpin::host

@@ -33,8 +33,8 @@ int read_small(StatementCursor& c, const char* what, int min, int max, const cha
   int v = -1;  // at most nine digits: from_chars cannot overflow
   if (!d.empty() && d.size() <= 9) (void)std::from_chars(d.data(), d.data() + d.size(), v);
   if (v < min || v > max)
-    throw StatementError{line, std::string(what) + " '" + printable(w) + "': expected " + std::to_string(min) +
-                                   ".." + std::to_string(max) + " " + unit};
+    throw StatementError{line, std::string(what) + " '" + printable(w) + "': expected " +
+                                   std::to_string(min) + ".." + std::to_string(max) + " " + unit};
   return v;
 }
 
@@ -52,7 +52,8 @@ bool parse_mux(std::string_view w, DbcSignal& s, int line) {
   const std::string_view d = significant(digits);
   if (d.empty()) return false;
   if (d.size() > 19)
-    throw StatementError{line, "multiplexer indicator '" + printable(w) + "': a value of more than 19 digits"};
+    throw StatementError{
+        line, "multiplexer indicator '" + printable(w) + "': a value of more than 19 digits"};
   s.is_multiplexor = multiplexor;
   s.mux_value = std::strtoull(std::string(d).c_str(), nullptr, 10);
   return true;
@@ -71,7 +72,9 @@ DbcNumber read_number(StatementCursor& c, const char* what, std::string& text, d
 }  // namespace
 
 bool is_dbc_identifier(std::string_view name) {
-  const auto letter = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
+  const auto letter = [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+  };
   if (name.empty() || !letter(name[0])) return false;
   for (char c : name)
     if (!letter(c) && !(c >= '0' && c <= '9')) return false;
@@ -82,7 +85,8 @@ uint32_t read_raw_id(StatementCursor& c) {
   const int line = c.line();
   const std::string_view w = c.word("a message ID");
   const std::string_view d = significant(w);
-  if (d.empty() || d.size() > 10 || std::strtoull(std::string(d).c_str(), nullptr, 10) > 0xFFFFFFFFull)
+  if (d.empty() || d.size() > 10 ||
+      std::strtoull(std::string(d).c_str(), nullptr, 10) > 0xFFFFFFFFull)
     throw StatementError{line, "message ID '" + printable(w) + "' is not a 32-bit decimal number"};
   return static_cast<uint32_t>(std::strtoull(std::string(d).c_str(), nullptr, 10));
 }
@@ -102,11 +106,13 @@ void read_message(DbcBuild& b, const DbcStatement& s) {
     const std::string_view w = c.word("the message length");
     length = significant(w);
     if (length.empty())
-      throw StatementError{line, "message length '" + printable(w) + "' is not a number of bytes (0..64)"};
+      throw StatementError{
+          line, "message length '" + printable(w) + "' is not a number of bytes (0..64)"};
     // More than 64 is kept, to be listed but not decoded; its value only
     // needs to stay above 64.
     m.dlc = kMaxBytes + 1;
-    if (length.size() <= 3) (void)std::from_chars(length.data(), length.data() + length.size(), m.dlc);
+    if (length.size() <= 3)
+      (void)std::from_chars(length.data(), length.data() + length.size(), m.dlc);
   } catch (const StatementError& e) {
     b.skip_signals = true;  // its signals cannot be placed: skip them
     b.warn(e.line, "cannot read the message (" + e.what + "); it and its signals are skipped");
@@ -125,14 +131,16 @@ void read_message(DbcBuild& b, const DbcStatement& s) {
   b.signals_by_name.emplace_back();
   const size_t index = b.dbc.messages.size() - 1;
   DbcMessage& added = b.dbc.messages.back();
-  if (!is_dbc_identifier(added.name)) b.problem(added, s.line, std::string("its name is ") + kIdentifierRule);
+  if (!is_dbc_identifier(added.name))
+    b.problem(added, s.line, std::string("its name is ") + kIdentifierRule);
   if (!valid_id)
-    b.problem(added, s.line,
-              "identifier " + std::to_string(raw_id) +
-                  (m.extended ? " has bit 31 set (an extended ID) but " + std::to_string(m.id) +
-                                    " does not fit in 29 bits"
-                              : " is a standard ID (bit 31 clear) above 2047, the largest of 11 bits; an "
-                                "extended ID is written with bit 31 set, 2147483648 + ID"));
+    b.problem(
+        added, s.line,
+        "identifier " + std::to_string(raw_id) +
+            (m.extended ? " has bit 31 set (an extended ID) but " + std::to_string(m.id) +
+                              " does not fit in 29 bits"
+                        : " is a standard ID (bit 31 clear) above 2047, the largest of 11 bits; an "
+                          "extended ID is written with bit 31 set, 2147483648 + ID"));
   if (added.dlc > kMaxBytes)
     b.problem(added, s.line, printable(length, 20) + " bytes, more than CAN FD's 64");
   const auto same_id = b.by_raw_id.find(raw_id);
@@ -146,8 +154,9 @@ void read_message(DbcBuild& b, const DbcStatement& s) {
     b.by_raw_id[raw_id] = index;
   }
   if (!b.by_name.emplace(added.name, index).second)
-    b.problem(added, s.line, "the name is also used by the message of line " +
-                                 std::to_string(b.dbc.messages[b.by_name[added.name]].line));
+    b.problem(added, s.line,
+              "the name is also used by the message of line " +
+                  std::to_string(b.dbc.messages[b.by_name[added.name]].line));
   b.current = static_cast<int>(index);
 }
 
@@ -169,7 +178,8 @@ void read_signal(DbcBuild& b, const DbcStatement& s) {
     if (c.next_is_word()) {
       const std::string_view w = c.word("a multiplexer indicator");
       if (!parse_mux(w, sig, s.line))
-        throw StatementError{s.line, "multiplexer indicator '" + printable(w) + "': expected M, mN or mNM"};
+        throw StatementError{s.line,
+                             "multiplexer indicator '" + printable(w) + "': expected M, mN or mNM"};
     }
     c.punct(':', "after the signal name");
     // Bits of the largest message, CAN FD's 64 bytes; a raw value of at
@@ -181,8 +191,10 @@ void read_signal(DbcBuild& b, const DbcStatement& s) {
     // "1+" is one word; "1 +" two.
     std::string order(c.word("the byte order and sign, e.g. 1+"));
     if (order.size() == 1 && c.next_is_word()) order += std::string(c.word("the sign"));
-    if (order.size() != 2 || (order[0] != '0' && order[0] != '1') || (order[1] != '+' && order[1] != '-'))
-      throw StatementError{s.line, "byte order and sign '" + printable(order) + "': expected 1+, 1-, 0+ or 0-"};
+    if (order.size() != 2 || (order[0] != '0' && order[0] != '1') ||
+        (order[1] != '+' && order[1] != '-'))
+      throw StatementError{
+          s.line, "byte order and sign '" + printable(order) + "': expected 1+, 1-, 0+ or 0-"};
     sig.intel = order[0] == '1';
     sig.is_signed = order[1] == '-';
     c.punct('(', "before the factor");
@@ -197,20 +209,23 @@ void read_signal(DbcBuild& b, const DbcStatement& s) {
     c.punct(']', "after the range");
     sig.unit = c.string("the unit");
   } catch (const StatementError& e) {
-    b.problem(m, e.line, "signal " + (sig.name.empty() ? std::string("?") : printable(sig.name)) +
-                             ": cannot read it (" + e.what + ")");
+    b.problem(m, e.line,
+              "signal " + (sig.name.empty() ? std::string("?") : printable(sig.name)) +
+                  ": cannot read it (" + e.what + ")");
     return;
   }
   // canmatrix and cantools accept a range upside down: a warning, no more.
   if (less(max, min))
-    b.warn(s.line, "signal " + printable(sig.name) + " of message " + printable(m.name) + ": minimum " +
-                       printable(min_text) + " is above maximum " + printable(max_text) + "; decoded all the same");
+    b.warn(s.line, "signal " + printable(sig.name) + " of message " + printable(m.name) +
+                       ": minimum " + printable(min_text) + " is above maximum " +
+                       printable(max_text) + "; decoded all the same");
   if (!is_dbc_identifier(sig.name)) {
     b.problem(m, s.line, "signal " + printable(sig.name) + ": the name is " + kIdentifierRule);
     return;
   }
   const std::string name = sig.name;  // add_signal takes the signal
-  if (!b.add_signal(m, std::move(sig))) b.problem(m, s.line, "signal " + printable(name) + " is defined twice");
+  if (!b.add_signal(m, std::move(sig)))
+    b.problem(m, s.line, "signal " + printable(name) + " is defined twice");
 }
 
 }  // namespace kingpin::host

@@ -14,7 +14,8 @@
 
 namespace kingpin::host {
 
-bool multiplexors_first(const std::vector<DbcSignal>& signals, std::vector<int>& order, int& in_loop) {
+bool multiplexors_first(const std::vector<DbcSignal>& signals, std::vector<int>& order,
+                        int& in_loop) {
   enum : char { unseen, on_path, placed };
   std::vector<char> state(signals.size(), unseen);
   std::vector<int> path;
@@ -43,7 +44,8 @@ bool multiplexors_first(const std::vector<DbcSignal>& signals, std::vector<int>&
   return true;
 }
 
-void resolve_multiplexing(DbcBuild& b, DbcMessage& m, const std::vector<const PendingMultiplex*>& entries) {
+void resolve_multiplexing(DbcBuild& b, DbcMessage& m,
+                          const std::vector<const PendingMultiplex*>& entries) {
   std::vector<int> top;  // M: multiplexors that are not multiplexed themselves
   for (size_t k = 0; k < m.signals.size(); ++k)
     if (m.signals[k].is_multiplexor && !m.signals[k].mux_value) top.push_back(static_cast<int>(k));
@@ -52,11 +54,15 @@ void resolve_multiplexing(DbcBuild& b, DbcMessage& m, const std::vector<const Pe
     const int s = b.signal_index(m, e->signal);
     const int mux = b.signal_index(m, e->multiplexor);
     if (s < 0) {
-      b.problem(m, e->line, "SG_MUL_VAL_ names signal " + printable(e->signal) + ", which the message does not have");
+      b.problem(
+          m, e->line,
+          "SG_MUL_VAL_ names signal " + printable(e->signal) + ", which the message does not have");
       return;
     }
     if (mux < 0 || !m.signals[static_cast<size_t>(mux)].is_multiplexor) {
-      b.problem(m, e->line, "SG_MUL_VAL_: " + printable(e->multiplexor) + " is not a multiplexor (M or mNM) of the message");
+      b.problem(m, e->line,
+                "SG_MUL_VAL_: " + printable(e->multiplexor) +
+                    " is not a multiplexor (M or mNM) of the message");
       return;
     }
     if (explicit_entry[static_cast<size_t>(s)] != 0) {
@@ -74,13 +80,18 @@ void resolve_multiplexing(DbcBuild& b, DbcMessage& m, const std::vector<const Pe
     if (!s.mux_value || explicit_entry[k] != 0) continue;
     // mN without SG_MUL_VAL_: the message's one M selects it.
     if (s.is_multiplexor && entries.empty()) {
-      b.problem(m, s.line, "signal " + printable(s.name) + " is a multiplexed multiplexor (mNM) without SG_MUL_VAL_");
+      b.problem(m, s.line,
+                "signal " + printable(s.name) +
+                    " is a multiplexed multiplexor (mNM) without SG_MUL_VAL_");
       return;
     }
     if (top.size() != 1) {
-      b.problem(m, s.line, "signal " + printable(s.name) + " is multiplexed (m" + std::to_string(*s.mux_value) + ") but the message has " +
-                               (top.empty() ? std::string("no multiplexor (M)") : std::string("several multiplexors (M)")) +
-                               (entries.empty() ? "" : " and no SG_MUL_VAL_ for it"));
+      b.problem(m, s.line,
+                "signal " + printable(s.name) + " is multiplexed (m" +
+                    std::to_string(*s.mux_value) + ") but the message has " +
+                    (top.empty() ? std::string("no multiplexor (M)")
+                                 : std::string("several multiplexors (M)")) +
+                    (entries.empty() ? "" : " and no SG_MUL_VAL_ for it"));
       return;
     }
     s.multiplexor = m.signals[static_cast<size_t>(top.front())].name;

@@ -49,7 +49,8 @@ std::optional<DbcNumber> parse_dbc_number(std::string_view s, std::string* why) 
     }
     if (i != s.size()) return not_a_number();
     if (too_large)
-      return refuse("has an exponent beyond -" + std::to_string(kMaxDbcScale) + ".." + std::to_string(kMaxDbcScale));
+      return refuse("has an exponent beyond -" + std::to_string(kMaxDbcScale) + ".." +
+                    std::to_string(kMaxDbcScale));
     if (exp_negative) exponent = -exponent;
   }
   if (i != s.size()) return not_a_number();

@@ -7,11 +7,12 @@ namespace {
 
 const char* const kLineKeywords[] = {"VERSION", "NS_", "BS_", "BU_", "BO_", "SG_"};
 const char* const kSemicolonKeywords[] = {
-    "CM_",       "BA_DEF_",      "BA_DEF_DEF_", "BA_",       "VAL_",          "VAL_TABLE_",  "SIG_VALTYPE_",
-    "SG_MUL_VAL_", "BO_TX_BU_",  "SIG_GROUP_",  "EV_",       "ENVVAR_DATA_",  "SGTYPE_",     "SGTYPE_VAL_",
-    "BA_DEF_SGTYPE_", "BA_SGTYPE_", "SIG_TYPE_REF_", "BA_DEF_REL_", "BA_REL_", "BA_DEF_DEF_REL_",
-    "BU_SG_REL_", "BU_EV_REL_",  "BU_BO_REL_",  "CAT_DEF_",  "CAT_",          "FILTER",      "EV_DATA_",
-    "SIGTYPE_VALTYPE_"};
+    "CM_",        "BA_DEF_",       "BA_DEF_DEF_",     "BA_",         "VAL_",
+    "VAL_TABLE_", "SIG_VALTYPE_",  "SG_MUL_VAL_",     "BO_TX_BU_",   "SIG_GROUP_",
+    "EV_",        "ENVVAR_DATA_",  "SGTYPE_",         "SGTYPE_VAL_", "BA_DEF_SGTYPE_",
+    "BA_SGTYPE_", "SIG_TYPE_REF_", "BA_DEF_REL_",     "BA_REL_",     "BA_DEF_DEF_REL_",
+    "BU_SG_REL_", "BU_EV_REL_",    "BU_BO_REL_",      "CAT_DEF_",    "CAT_",
+    "FILTER",     "EV_DATA_",      "SIGTYPE_VALTYPE_"};
 
 bool in(std::string_view w, const char* const* list, size_t n) {
   for (size_t i = 0; i < n; ++i)
@@ -20,10 +21,13 @@ bool in(std::string_view w, const char* const* list, size_t n) {
 }
 
 bool line_keyword(std::string_view w) { return in(w, kLineKeywords, std::size(kLineKeywords)); }
-bool semicolon_keyword(std::string_view w) { return in(w, kSemicolonKeywords, std::size(kSemicolonKeywords)); }
+bool semicolon_keyword(std::string_view w) {
+  return in(w, kSemicolonKeywords, std::size(kSemicolonKeywords));
+}
 
 bool keyword_line(const DbcToken& t) {
-  return t.line_start && t.kind == TokenKind::word && (line_keyword(t.text) || semicolon_keyword(t.text));
+  return t.line_start && t.kind == TokenKind::word &&
+         (line_keyword(t.text) || semicolon_keyword(t.text));
 }
 
 }  // namespace
@@ -87,7 +91,8 @@ std::string_view StatementCursor::word(const char* what) {
 }
 
 std::string StatementCursor::string(const char* what) {
-  if (done() || at_->kind != TokenKind::string) fail(std::string("expected ") + what + " in quotes");
+  if (done() || at_->kind != TokenKind::string)
+    fail(std::string("expected ") + what + " in quotes");
   return unescape_dbc_string((at_++)->text);
 }
 

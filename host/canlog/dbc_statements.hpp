@@ -1,11 +1,10 @@
 // DBC statements from tokens: a keyword and the tokens after it. BO_, SG_,
 // BU_, BS_, VERSION and NS_ end with their line (NS_ takes the indented
-// keyword list below it, BU_ the lines of node names below it); the others (CM_, BA_, VAL_, ...) end at ';', or,
-// should the ';' be missing, before the next line that starts with a
-// keyword. A line starting with an unknown word is skipped up to the next
-// keyword. Blank lines and // comments are not statements, so they do not
-// end a message's signal list. The readers walk a statement with a
-// StatementCursor, which throws StatementError for what it did not expect.
+// keyword list below it, BU_ the lines of node names below it); the others (CM_, BA_, VAL_, ...)
+// end at ';', or, should the ';' be missing, before the next line that starts with a keyword. A
+// line starting with an unknown word is skipped up to the next keyword. Blank lines and // comments
+// are not statements, so they do not end a message's signal list. The readers walk a statement with
+// a StatementCursor, which throws StatementError for what it did not expect.
 #pragma once
 
 #include <string>

@@ -5,10 +5,12 @@
 namespace kingpin::host {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
+}
 bool is_punct(char c) {
-  return c == ':' || c == '|' || c == '@' || c == '(' || c == ')' || c == '[' || c == ']' || c == ',' ||
-         c == ';';
+  return c == ':' || c == '|' || c == '@' || c == '(' || c == ')' || c == '[' || c == ']' ||
+         c == ',' || c == ';';
 }
 
 }  // namespace

@@ -47,8 +47,8 @@ void read_value_descriptions(DbcBuild& b, const DbcStatement& s) {
     std::optional<mpz_class> v = parse_dbc_integer(w);
     if (!v)
       throw StatementError{line, "value '" + printable(w) + "' of signal " + printable(p.signal) +
-                                     " is not an integer of up to " + std::to_string(kMaxDbcIntegerDigits) +
-                                     " digits"};
+                                     " is not an integer of up to " +
+                                     std::to_string(kMaxDbcIntegerDigits) + " digits"};
     p.entries.emplace_back(std::move(*v), c.string("the value's description"));
   }
   b.choices.push_back(std::move(p));

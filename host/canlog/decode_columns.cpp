@@ -59,7 +59,8 @@ bool parse_id(const std::string& text, uint32_t& id, bool& extended) {
     extended = true;
     if (v >= 0x80000000u && v <= 0xFFFFFFFFu) v -= 0x80000000u;  // the DBC's extended flag
   }
-  if (!ok || v > 0x1FFFFFFFu) throw InputError("--messages: '" + text + "' is not a CAN ID (" + kIdForms + ")");
+  if (!ok || v > 0x1FFFFFFFu)
+    throw InputError("--messages: '" + text + "' is not a CAN ID (" + kIdForms + ")");
   id = static_cast<uint32_t>(v);
   return true;
 }
@@ -79,7 +80,8 @@ ColumnLayout layout_columns(const DbcFile& dbc, const DecodeSelection& sel) {
     bool found = false;
     for (size_t i = 0; i < n; ++i) {
       const DbcMessage& m = dbc.messages[i];
-      if (by_id ? m.id == id && m.extended == extended : m.name == want) message_kept[i] = found = true;
+      if (by_id ? m.id == id && m.extended == extended : m.name == want)
+        message_kept[i] = found = true;
     }
     if (!found) throw InputError("--messages: the DBC has no message " + want);
   }
@@ -99,13 +101,15 @@ ColumnLayout layout_columns(const DbcFile& dbc, const DecodeSelection& sel) {
       picked[i].push_back(p && message_kept[i] && m.decoded());
     }
   }
-  if (!unmatched.empty()) throw InputError("--signals: the DBC has no signal " + *unmatched.begin());
+  if (!unmatched.empty())
+    throw InputError("--signals: the DBC has no signal " + *unmatched.begin());
 
   // Names: shared per signal name unless it clashes (see the header).
   std::map<std::string, std::set<std::string>> spellings;  // folded -> names
   for (size_t i = 0; i < n; ++i)
     for (size_t k = 0; k < dbc.messages[i].signals.size(); ++k)
-      if (picked[i][k]) spellings[folded(dbc.messages[i].signals[k].name)].insert(dbc.messages[i].signals[k].name);
+      if (picked[i][k])
+        spellings[folded(dbc.messages[i].signals[k].name)].insert(dbc.messages[i].signals[k].name);
   std::set<std::string> fixed;
   for (const char* c : kFixedColumns) fixed.insert(c);
   ColumnLayout out;
@@ -138,10 +142,12 @@ ColumnLayout layout_columns(const DbcFile& dbc, const DecodeSelection& sel) {
       // no DBC identifier, so no other column has them).
       if (!used.insert(folded(name)).second) {
         char id[24];  // "@0x", at most eight hex digits and "x"
-        (void)std::snprintf(id, sizeof id, "@0x%X%s", static_cast<unsigned>(m.id), m.extended ? "x" : "");
+        (void)std::snprintf(id, sizeof id, "@0x%X%s", static_cast<unsigned>(m.id),
+                            m.extended ? "x" : "");
         const std::string base = name + id;
         name = base;
-        for (int again = 2; !used.insert(folded(name)).second; ++again) name = base + "~" + std::to_string(again);
+        for (int again = 2; !used.insert(folded(name)).second; ++again)
+          name = base + "~" + std::to_string(again);
       }
       by_name[name] = static_cast<int>(out.names.size());
       out.column[i][k] = static_cast<int>(out.names.size());

@@ -15,7 +15,8 @@ can::CounterCheck& E2eColumns::counter_of(const std::string& iface, uint32_t mes
   return counters_[static_cast<uint64_t>(last_number_) << 32 | message];
 }
 
-void E2eColumns::append(std::string& out, const LogFrame& f, uint32_t message, const E2eSignals& s, E2eCounts& counts) {
+void E2eColumns::append(std::string& out, const LogFrame& f, uint32_t message, const E2eSignals& s,
+                        E2eCounts& counts) {
   const int length = f.length();
   uint8_t payload[8] = {};
   if (length == 8) std::memcpy(payload, f.data(), 8);
@@ -33,8 +34,12 @@ void E2eColumns::append(std::string& out, const LogFrame& f, uint32_t message, c
   if (!crc_good) return;
   can::CounterCheck& check = counter_of(f.iface, message);
   switch (check.check(static_cast<uint8_t>(s.counter))) {
-    case can::CounterCheck::Result::first: out += "first"; break;
-    case can::CounterCheck::Result::next: out += "ok"; break;
+    case can::CounterCheck::Result::first:
+      out += "first";
+      break;
+    case can::CounterCheck::Result::next:
+      out += "ok";
+      break;
     case can::CounterCheck::Result::repeated:
       out += "repeated";
       ++counts.repeated;

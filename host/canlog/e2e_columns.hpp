@@ -41,7 +41,8 @@ class E2eColumns {
  public:
   // Appends "CRC_OK,COUNTER,STATUS" for a frame of the E2E message numbered
   // `message` (any number that names one message for the whole log).
-  void append(std::string& out, const LogFrame& f, uint32_t message, const E2eSignals& s, E2eCounts& counts);
+  void append(std::string& out, const LogFrame& f, uint32_t message, const E2eSignals& s,
+              E2eCounts& counts);
 
  private:
   can::CounterCheck& counter_of(const std::string& iface, uint32_t message);

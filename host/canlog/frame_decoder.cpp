@@ -49,7 +49,8 @@ bool selects(const SignalPlan& s, uint64_t mux_raw, bool mux_signed) {
   return false;
 }
 
-MessagePlan plan_message(const DbcMessage& m, const std::vector<int>& columns, bool rows, bool choices) {
+MessagePlan plan_message(const DbcMessage& m, const std::vector<int>& columns, bool rows,
+                         bool choices) {
   MessagePlan p;
   p.message = &m;
   // A name that is no DBC identifier leaves the message undecoded (warned);
@@ -74,7 +75,8 @@ MessagePlan plan_message(const DbcMessage& m, const std::vector<int>& columns, b
     sp.intel = s.intel;
     sp.is_signed = s.is_signed;
     sp.column = columns[static_cast<size_t>(k)];
-    sp.multiplexor = s.multiplexor_index < 0 ? -1 : placed[static_cast<size_t>(s.multiplexor_index)];
+    sp.multiplexor =
+        s.multiplexor_index < 0 ? -1 : placed[static_cast<size_t>(s.multiplexor_index)];
     sp.ranges = s.mux_ranges;
     if (choices && !s.choices.empty()) sp.choices = &s.choices;
     placed[static_cast<size_t>(k)] = static_cast<int>(p.signals.size());
@@ -86,17 +88,22 @@ MessagePlan plan_message(const DbcMessage& m, const std::vector<int>& columns, b
   }
   for (size_t i = 0; i < p.signals.size(); ++i)
     if (p.signals[i].column >= 0) p.output.push_back(static_cast<int>(i));
-  std::sort(p.output.begin(), p.output.end(),
-            [&](int a, int b) { return p.signals[static_cast<size_t>(a)].column < p.signals[static_cast<size_t>(b)].column; });
+  std::sort(p.output.begin(), p.output.end(), [&](int a, int b) {
+    return p.signals[static_cast<size_t>(a)].column < p.signals[static_cast<size_t>(b)].column;
+  });
   return p;
 }
 
 const char* kind_text(FrameKind k) {
   switch (k) {
-    case FrameKind::remote: return "(remote frame)";
-    case FrameKind::error: return "(error frame)";
-    case FrameKind::fd: return "(CAN FD frame)";
-    case FrameKind::data: break;
+    case FrameKind::remote:
+      return "(remote frame)";
+    case FrameKind::error:
+      return "(error frame)";
+    case FrameKind::fd:
+      return "(CAN FD frame)";
+    case FrameKind::data:
+      break;
   }
   return "";
 }
@@ -109,17 +116,20 @@ struct FrameDecoder::Plan {
   std::vector<MessagePlan> messages;
   std::vector<int> standard = std::vector<int>(kStandardIds, -1);
   std::unordered_map<uint32_t, int> extended;
-  std::vector<uint64_t> raw;   // per signal of the frame's message
+  std::vector<uint64_t> raw;  // per signal of the frame's message
   std::vector<char> present;
   E2eColumns e2e;
   MessagePlan* find(uint32_t id, bool ext) {
-    if (!ext) return id < kStandardIds && standard[id] >= 0 ? &messages[static_cast<size_t>(standard[id])] : nullptr;
+    if (!ext)
+      return id < kStandardIds && standard[id] >= 0 ? &messages[static_cast<size_t>(standard[id])]
+                                                    : nullptr;
     const auto it = extended.find(id);
     return it == extended.end() ? nullptr : &messages[static_cast<size_t>(it->second)];
   }
 };
 
-FrameDecoder::FrameDecoder(const DbcFile& dbc, const DecodeSelection& selection) : plan_(std::make_unique<Plan>()) {
+FrameDecoder::FrameDecoder(const DbcFile& dbc, const DecodeSelection& selection)
+    : plan_(std::make_unique<Plan>()) {
   Plan& p = *plan_;
   p.layout = layout_columns(dbc, selection);
   p.filtered = selection.filtered();
@@ -127,12 +137,16 @@ FrameDecoder::FrameDecoder(const DbcFile& dbc, const DecodeSelection& selection)
   for (size_t i = 0; i < dbc.messages.size(); ++i) {
     const DbcMessage& m = dbc.messages[i];
     // The first definition of an ID is the one looked up (a second is warned).
-    const bool first = m.extended ? p.extended.count(m.id) == 0 : (m.id < kStandardIds && p.standard[m.id] < 0);
-    if (!first || (!m.extended && m.id >= kStandardIds) || (m.extended && m.id > 0x1FFFFFFFu)) continue;
+    const bool first =
+        m.extended ? p.extended.count(m.id) == 0 : (m.id < kStandardIds && p.standard[m.id] < 0);
+    if (!first || (!m.extended && m.id >= kStandardIds) || (m.extended && m.id > 0x1FFFFFFFu))
+      continue;
     p.messages.push_back(plan_message(m, p.layout.column[i], p.layout.rows[i], selection.choices));
     const int index = static_cast<int>(p.messages.size() - 1);
-    if (m.extended) p.extended[m.id] = index;
-    else p.standard[m.id] = index;
+    if (m.extended)
+      p.extended[m.id] = index;
+    else
+      p.standard[m.id] = index;
     if (m.signals.size() > widest) widest = m.signals.size();
   }
   p.raw.resize(widest);
@@ -163,10 +177,13 @@ bool FrameDecoder::append_row(const LogFrame& f, std::string& out) {
   out += ',';
   append_csv_field(out, f.iface);
   out += ',';
-  if (m != nullptr) out += m->id_text;
-  else append_hex_id(out, f.frame.id, f.extended || f.kind == FrameKind::error);
+  if (m != nullptr)
+    out += m->id_text;
+  else
+    append_hex_id(out, f.frame.id, f.extended || f.kind == FrameKind::error);
   out += ',';
-  const bool decodable_kind = f.kind == FrameKind::data || (f.kind == FrameKind::fd && m != nullptr && m->takes_fd);
+  const bool decodable_kind =
+      f.kind == FrameKind::data || (f.kind == FrameKind::fd && m != nullptr && m->takes_fd);
   if (!decodable_kind) {  // listed with its kind in the message column
     ++stats_.not_data;
     out += kind_text(f.kind);
@@ -261,8 +278,10 @@ std::string FrameDecoder::summary() const {
     << stats_.repeated + stats_.jumps << " counter problems (" << stats_.repeated << " repeated, "
     << stats_.jumps << " jumps, " << stats_.missed << " frames missed), " << stats_.unknown
     << " frames of " << stats_.unknown_ids.size() << " unknown IDs";
-  if (stats_.dlc_mismatch > 0) s << ", " << stats_.dlc_mismatch << " with a DLC other than the DBC's";
-  if (stats_.not_data > 0) s << ", " << stats_.not_data << " remote, error or CAN FD frames (not decoded)";
+  if (stats_.dlc_mismatch > 0)
+    s << ", " << stats_.dlc_mismatch << " with a DLC other than the DBC's";
+  if (stats_.not_data > 0)
+    s << ", " << stats_.not_data << " remote, error or CAN FD frames (not decoded)";
   if (stats_.undecoded > 0)
     s << ", " << stats_.undecoded << " frames of " << stats_.undecoded_ids.size()
       << " messages the DBC warnings leave undecoded";

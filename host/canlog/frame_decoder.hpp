@@ -37,12 +37,12 @@ namespace kingpin::host {
 
 struct DecodeStats : E2eCounts {
   uint64_t frames = 0;
-  uint64_t rows = 0;          // written (fewer than frames with a selection)
-  uint64_t unknown = 0;       // frames of IDs the DBC does not define
-  uint64_t not_data = 0;      // remote, error and undecoded CAN FD frames: listed, not decoded
+  uint64_t rows = 0;      // written (fewer than frames with a selection)
+  uint64_t unknown = 0;   // frames of IDs the DBC does not define
+  uint64_t not_data = 0;  // remote, error and undecoded CAN FD frames: listed, not decoded
   std::set<std::pair<bool, uint32_t>> unknown_ids;  // (extended, id)
-  uint64_t dlc_mismatch = 0;  // frames whose length differs from the DBC's
-  uint64_t undecoded = 0;     // frames of messages the DBC lets kingpin list only (warned)
+  uint64_t dlc_mismatch = 0;                        // frames whose length differs from the DBC's
+  uint64_t undecoded = 0;  // frames of messages the DBC lets kingpin list only (warned)
   std::set<std::pair<bool, uint32_t>> undecoded_ids;
 };
 

@@ -26,8 +26,8 @@ namespace kingpin::host {
 namespace {
 
 constexpr size_t kMaxFields = 100;
-constexpr uint32_t kFlagRemote = 0x10;    // ASC CANFD flags: ASC_F_RTR
-constexpr uint32_t kFlagFd = 0x1000;      // ASC_F_FDF: a CAN FD frame
+constexpr uint32_t kFlagRemote = 0x10;  // ASC CANFD flags: ASC_F_RTR
+constexpr uint32_t kFlagFd = 0x1000;    // ASC_F_FDF: a CAN FD frame
 constexpr uint32_t kFlagBrs = 0x2000;
 constexpr uint32_t kFlagEsi = 0x4000;
 
@@ -49,21 +49,24 @@ void parse_id(std::string_view t, const AscState& st, LogFrame& out) {
   if (out.extended) t.remove_suffix(1);
   uint32_t id = 0;
   if (!parse_number(t, st.decimal, id) || id > (out.extended ? 0x1FFFFFFFu : 0x7FFu))
-    throw InputError("identifier '" + printable(t) + "': expected a " + (out.extended ? "29" : "11") + "-bit " +
-                     (st.decimal ? "decimal" : "hex") + " ID (extended with a trailing x)");
+    throw InputError("identifier '" + printable(t) + "': expected a " +
+                     (out.extended ? "29" : "11") + "-bit " + (st.decimal ? "decimal" : "hex") +
+                     " ID (extended with a trailing x)");
   out.frame.id = id;
 }
 
 uint8_t parse_byte(std::string_view t, const AscState& st) {
   uint32_t v = 0;
   if (!parse_number(t, st.decimal, v) || v > 255 || (!st.decimal && t.size() != 2))
-    throw InputError("data byte '" + printable(t) + "': expected " + (st.decimal ? "0..255" : "two hex digits"));
+    throw InputError("data byte '" + printable(t) + "': expected " +
+                     (st.decimal ? "0..255" : "two hex digits"));
   return static_cast<uint8_t>(v);
 }
 
 void set_time(std::string_view t, AscState& st, LogFrame& out) {
   uint64_t us = 0;
-  if (!parse_seconds(t, false, us)) throw InputError("timestamp '" + printable(t) + "': expected seconds");
+  if (!parse_seconds(t, false, us))
+    throw InputError("timestamp '" + printable(t) + "': expected seconds");
   st.time_us = st.relative ? st.time_us + us : us;
   out.time_us = st.time_us;
   out.timestamp.assign(t.data(), t.size());
@@ -90,7 +93,8 @@ void parse_classic(const std::string_view* f, size_t n, AscState& st, LogFrame& 
   const int dlc = hex_value(f[5][0]);
   const int bytes = dlc > 8 ? 8 : dlc;
   if (n < 6 + static_cast<size_t>(bytes))
-    throw InputError("expected " + std::to_string(bytes) + " data bytes, got " + std::to_string(n - 6));
+    throw InputError("expected " + std::to_string(bytes) + " data bytes, got " +
+                     std::to_string(n - 6));
   for (int b = 0; b < bytes; ++b) out.frame.data[b] = parse_byte(f[6 + b], st);
   out.frame.dlc = static_cast<uint8_t>(bytes);
 }
@@ -112,7 +116,8 @@ void parse_fd(const std::string_view* f, size_t n, AscState& st, LogFrame& out) 
   const bool esi = f[i + 1] == "1";
   const int dlc = f[i + 2].size() == 1 ? hex_value(f[i + 2][0]) : -1;
   uint32_t length = 0;
-  if (dlc < 0 || !all_digits(f[i + 3]) || f[i + 3].size() > 2 || !parse_number(f[i + 3], true, length))
+  if (dlc < 0 || !all_digits(f[i + 3]) || f[i + 3].size() > 2 ||
+      !parse_number(f[i + 3], true, length))
     throw InputError("CANFD: DLC '" + printable(f[i + 2]) + "' and length '" + printable(f[i + 3]) +
                      "': expected one hex digit and a byte count of 1 or 2 decimal digits");
   i += 4;
@@ -123,9 +128,11 @@ void parse_fd(const std::string_view* f, size_t n, AscState& st, LogFrame& out) 
     throw InputError("CANFD: flags '" + printable(f[i + length + 2]) + "' are not hexadecimal");
   if ((flags & kFlagFd) != 0) {
     if (static_cast<int>(length) != fd_length_of_dlc(dlc))
-      throw InputError("CANFD: length " + std::to_string(length) + " does not match DLC " + printable(f[i - 2]));
+      throw InputError("CANFD: length " + std::to_string(length) + " does not match DLC " +
+                       printable(f[i - 2]));
     out.kind = FrameKind::fd;
-    out.fd_flags = static_cast<uint8_t>((brs || (flags & kFlagBrs) ? 1 : 0) | (esi || (flags & kFlagEsi) ? 2 : 0));
+    out.fd_flags = static_cast<uint8_t>((brs || (flags & kFlagBrs) ? 1 : 0) |
+                                        (esi || (flags & kFlagEsi) ? 2 : 0));
     out.fd_length = static_cast<uint8_t>(length);
     for (uint32_t b = 0; b < length; ++b) out.fd_data[b] = parse_byte(f[i + b], st);
     return;
@@ -136,8 +143,8 @@ void parse_fd(const std::string_view* f, size_t n, AscState& st, LogFrame& out) 
     return;
   }
   if (length > 8)
-    throw InputError("CANFD line of a classic frame (its flags lack 0x1000) with " + std::to_string(length) +
-                     " bytes: a classic frame holds 0..8");
+    throw InputError("CANFD line of a classic frame (its flags lack 0x1000) with " +
+                     std::to_string(length) + " bytes: a classic frame holds 0..8");
   for (uint32_t b = 0; b < length; ++b) out.frame.data[b] = parse_byte(f[i + b], st);
   out.frame.dlc = static_cast<uint8_t>(length);
 }
@@ -149,10 +156,12 @@ bool parse_asc_line(std::string_view line, AscState& st, LogFrame& out) {
   std::string_view f[kMaxFields];
   const size_t n = split_fields(line, f, kMaxFields);
   if (n == 0 || starts_with(f[0], "//")) return false;
-  if (f[0] == "date" || f[0] == "Begin" || f[0] == "End" || f[0] == "internal" || f[0] == "no") return false;
+  if (f[0] == "date" || f[0] == "Begin" || f[0] == "End" || f[0] == "internal" || f[0] == "no")
+    return false;
   if (f[0] == "base") {
     // base hex|dec  timestamps absolute|relative
-    if (n < 4 || (f[1] != "hex" && f[1] != "dec") || f[2] != "timestamps" || (f[3] != "absolute" && f[3] != "relative"))
+    if (n < 4 || (f[1] != "hex" && f[1] != "dec") || f[2] != "timestamps" ||
+        (f[3] != "absolute" && f[3] != "relative"))
       throw InputError("expected 'base hex|dec timestamps absolute|relative'");
     st.decimal = f[1] == "dec";
     st.relative = f[3] == "relative";
@@ -160,7 +169,8 @@ bool parse_asc_line(std::string_view line, AscState& st, LogFrame& out) {
   }
   uint64_t us = 0;
   if (!parse_seconds(f[0], false, us))
-    throw InputError("expected a Vector ASC line (TIME CHANNEL ID Rx d DLC BYTES...), got '" + printable(line, 80) + "'");
+    throw InputError("expected a Vector ASC line (TIME CHANNEL ID Rx d DLC BYTES...), got '" +
+                     printable(line, 80) + "'");
   if (n > kMaxFields) throw InputError("too many fields for a CAN frame");
   out.clear();
   if (n >= 5 && f[1] == "CANFD" && all_digits(f[2]) && is_direction(f[3])) {

@@ -17,9 +17,12 @@ namespace {
 constexpr size_t kMaxFields = 80;  // ID, length, 64 bytes, ascii, flags
 
 const char* const kShape =
-    " (candump's output: [(TIME)] IFACE ID [LEN] BYTES, e.g. '(1700000000.123456)  vcan0  120   [8]  D2 04 00 00 00 00 00 66')";
+    " (candump's output: [(TIME)] IFACE ID [LEN] BYTES, e.g. '(1700000000.123456)  vcan0  120   "
+    "[8]  D2 04 00 00 00 00 00 66')";
 
-bool flag_field(std::string_view f) { return f == "-" || f == "B" || f == "E" || f == "S" || f == "R"; }
+bool flag_field(std::string_view f) {
+  return f == "-" || f == "B" || f == "E" || f == "S" || f == "R";
+}
 
 }  // namespace
 
@@ -35,14 +38,15 @@ bool parse_candump_output_line(std::string_view line, CandumpOutputState& state,
   out.clear();
   if (line[0] == '(') {
     const size_t close = line.find(')');
-    if (close == std::string_view::npos) throw InputError("timestamp without its ')'" + std::string(kShape));
+    if (close == std::string_view::npos)
+      throw InputError("timestamp without its ')'" + std::string(kShape));
     const std::string_view text = line.substr(1, close - 1);
     std::string impossible;  // a date of the right form that does not exist
     if (!parse_seconds(text, true, out.time_us) && !parse_date_time(text, out.time_us, &impossible))
       throw InputError("timestamp '" + printable(text) + "': " +
-                       (impossible.empty()
-                            ? "expected SECONDS.FRACTION or YYYY-MM-DD HH:MM:SS.FRACTION (candump -t a, A, d or z)"
-                            : impossible));
+                       (impossible.empty() ? "expected SECONDS.FRACTION or YYYY-MM-DD "
+                                             "HH:MM:SS.FRACTION (candump -t a, A, d or z)"
+                                           : impossible));
     out.timestamp.assign(text.data(), text.size());
     line = line.substr(close + 1);
   }
@@ -50,8 +54,11 @@ bool parse_candump_output_line(std::string_view line, CandumpOutputState& state,
   const size_t n = split_fields(line, f, kMaxFields);
   if (n > kMaxFields) throw InputError("too many fields for a CAN frame" + std::string(kShape));
   size_t i = 0;
-  if (n < 3) throw InputError("expected INTERFACE ID [LEN] ..." + std::string(kShape) + ", got '" + printable(line, 80) + "'");
-  if (f[i].size() > 15) throw InputError("interface name '" + printable(f[i]) + "' is longer than 15 characters");
+  if (n < 3)
+    throw InputError("expected INTERFACE ID [LEN] ..." + std::string(kShape) + ", got '" +
+                     printable(line, 80) + "'");
+  if (f[i].size() > 15)
+    throw InputError("interface name '" + printable(f[i]) + "' is longer than 15 characters");
   out.iface.assign(f[i].data(), f[i].size());
   ++i;
   if ((f[i] == "RX" || f[i] == "TX") && i + 2 < n && flag_field(f[i + 1]) && flag_field(f[i + 2])) {
@@ -78,9 +85,11 @@ bool parse_candump_output_line(std::string_view line, CandumpOutputState& state,
     bytes = (len[1] - '0') * 10 + (len[2] - '0');
     fd = true;
     if (!valid_fd_length(bytes))
-      throw InputError("CAN FD length " + printable(len) + ": a CAN FD frame holds 0..8, 12, 16, 20, 24, 32, 48 or 64 bytes");
+      throw InputError("CAN FD length " + printable(len) +
+                       ": a CAN FD frame holds 0..8, 12, 16, 20, 24, 32, 48 or 64 bytes");
   } else {
-    throw InputError("length '" + printable(len) + "': expected [0]..[8], {0}..{F} (candump -8's raw DLC), or [NN] for CAN FD" +
+    throw InputError("length '" + printable(len) +
+                     "': expected [0]..[8], {0}..{F} (candump -8's raw DLC), or [NN] for CAN FD" +
                      std::string(kShape));
   }
   if (!fd && i + 1 < n && f[i] == "remote" && f[i + 1] == "request") {
@@ -92,7 +101,9 @@ bool parse_candump_output_line(std::string_view line, CandumpOutputState& state,
   }
   uint8_t* data = fd ? out.fd_data.data() : out.frame.data;
   for (int b = 0; b < bytes; ++b, ++i) {
-    if (i >= n) throw InputError("expected " + std::to_string(bytes) + " data bytes, got " + std::to_string(b));
+    if (i >= n)
+      throw InputError("expected " + std::to_string(bytes) + " data bytes, got " +
+                       std::to_string(b));
     if (f[i].size() == 8 && f[i].find_first_not_of("01") == std::string_view::npos)
       throw InputError("data bytes in binary (candump -b/-B): not supported; log with candump -l");
     if (f[i].size() != 2 || hex_value(f[i][0]) < 0 || hex_value(f[i][1]) < 0)
@@ -102,7 +113,8 @@ bool parse_candump_output_line(std::string_view line, CandumpOutputState& state,
   // What may follow: candump -a's '...' and an error frame's ERRORFRAME.
   if (i < n && f[i] == "ERRORFRAME") ++i;
   if (i < n && f[i][0] != '\'')
-    throw InputError("unexpected text after the " + std::to_string(bytes) + " data bytes: '" + printable(f[i]) + "'");
+    throw InputError("unexpected text after the " + std::to_string(bytes) + " data bytes: '" +
+                     printable(f[i]) + "'");
   if (fd) {
     if (out.kind == FrameKind::error) throw InputError("a CAN FD error frame");
     out.kind = FrameKind::fd;

@@ -24,13 +24,15 @@ size_t split_fields(std::string_view line, std::string_view* out, size_t max) {
 bool parse_seconds(std::string_view text, bool need_point, uint64_t& us) {
   const size_t dot = text.find('.');
   const std::string_view secs = text.substr(0, dot);
-  const std::string_view frac = dot == std::string_view::npos ? std::string_view() : text.substr(dot + 1);
+  const std::string_view frac =
+      dot == std::string_view::npos ? std::string_view() : text.substr(dot + 1);
   if (!all_digits(secs) || secs.size() > 12 || frac.size() > 9) return false;
   if (dot == std::string_view::npos ? need_point : !all_digits(frac)) return false;
   uint64_t s = 0;
   for (char c : secs) s = s * 10 + static_cast<uint64_t>(c - '0');
   uint64_t f = 0;
-  for (size_t i = 0; i < 6; ++i) f = f * 10 + (i < frac.size() ? static_cast<uint64_t>(frac[i] - '0') : 0u);
+  for (size_t i = 0; i < 6; ++i)
+    f = f * 10 + (i < frac.size() ? static_cast<uint64_t>(frac[i] - '0') : 0u);
   us = s * 1000000u + f;
   return true;
 }
@@ -65,24 +67,28 @@ int days_in_month(int y, int m) {
 }
 
 std::string two_digits(int v) {  // 0..99
-  const char digits[] = {static_cast<char>('0' + v / 10 % 10), static_cast<char>('0' + v % 10), '\0'};
+  const char digits[] = {static_cast<char>('0' + v / 10 % 10), static_cast<char>('0' + v % 10),
+                         '\0'};
   return digits;
 }
 
 // Why the fields of a well-formed date and time are no moment; "" when
 // they are one.
 std::string impossible(int y, int mo, int d, int h, int mi, int s) {
-  static const char* const kMonths[12] = {"January", "February", "March",     "April",   "May",      "June",
-                                          "July",    "August",   "September", "October", "November", "December"};
+  static const char* const kMonths[12] = {"January",   "February", "March",    "April",
+                                          "May",       "June",     "July",     "August",
+                                          "September", "October",  "November", "December"};
   if (y < 1970) return "year " + std::to_string(y) + " is before 1970, where POSIX time starts";
   if (mo < 1 || mo > 12) return "month " + two_digits(mo) + " does not exist (01..12)";
   const int days = days_in_month(y, mo);
   if (d < 1 || d > days)
-    return "day " + two_digits(d) + " does not exist: " + kMonths[mo - 1] + " " + std::to_string(y) + " has " +
-           std::to_string(days) + " days";
+    return "day " + two_digits(d) + " does not exist: " + kMonths[mo - 1] + " " +
+           std::to_string(y) + " has " + std::to_string(days) + " days";
   if (h > 23) return "hour " + two_digits(h) + " does not exist (00..23)";
   if (mi > 59) return "minute " + two_digits(mi) + " does not exist (00..59)";
-  if (s == 60) return "second 60, a leap second: candump's clock (POSIX time) has none, its seconds are 00..59";
+  if (s == 60)
+    return "second 60, a leap second: candump's clock (POSIX time) has none, its seconds are "
+           "00..59";
   if (s > 59) return "second " + two_digits(s) + " does not exist (00..59)";
   return "";
 }
@@ -91,9 +97,9 @@ std::string impossible(int y, int mo, int d, int h, int mi, int s) {
 
 bool parse_date_time(std::string_view t, uint64_t& us, std::string* why) {
   int y = 0, mo = 0, d = 0, h = 0, mi = 0, s = 0;
-  if (t.size() < 19 || !digits_at(t, 0, 4, y) || t[4] != '-' || !digits_at(t, 5, 2, mo) || t[7] != '-' ||
-      !digits_at(t, 8, 2, d) || t[10] != ' ' || !digits_at(t, 11, 2, h) || t[13] != ':' ||
-      !digits_at(t, 14, 2, mi) || t[16] != ':' || !digits_at(t, 17, 2, s))
+  if (t.size() < 19 || !digits_at(t, 0, 4, y) || t[4] != '-' || !digits_at(t, 5, 2, mo) ||
+      t[7] != '-' || !digits_at(t, 8, 2, d) || t[10] != ' ' || !digits_at(t, 11, 2, h) ||
+      t[13] != ':' || !digits_at(t, 14, 2, mi) || t[16] != ':' || !digits_at(t, 17, 2, s))
     return false;
   uint64_t fraction = 0;
   if (t.size() > 19) {
@@ -106,14 +112,15 @@ bool parse_date_time(std::string_view t, uint64_t& us, std::string* why) {
     if (why != nullptr) *why = reason;
     return false;
   }
-  const int64_t seconds = days_from_civil(y, mo, d) * 86400 + int64_t{h} * 3600 + int64_t{mi} * 60 + s;
+  const int64_t seconds =
+      days_from_civil(y, mo, d) * 86400 + int64_t{h} * 3600 + int64_t{mi} * 60 + s;
   us = static_cast<uint64_t>(seconds) * 1000000u + fraction;
   return true;
 }
 
 bool valid_fd_length(int bytes) {
-  return (bytes >= 0 && bytes <= 8) || bytes == 12 || bytes == 16 || bytes == 20 || bytes == 24 || bytes == 32 ||
-         bytes == 48 || bytes == 64;
+  return (bytes >= 0 && bytes <= 8) || bytes == 12 || bytes == 16 || bytes == 20 || bytes == 24 ||
+         bytes == 32 || bytes == 48 || bytes == 64;
 }
 
 int fd_length_of_dlc(int dlc) {

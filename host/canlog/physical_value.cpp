@@ -63,7 +63,8 @@ void append_i128(std::string& out, i128 v, int scale) {
       u /= 10;
     } while (u != 0);
   }
-  append_decimal(out, negative && !(p == end - 1 && *p == '0'), p, static_cast<size_t>(end - p), scale);
+  append_decimal(out, negative && !(p == end - 1 && *p == '0'), p, static_cast<size_t>(end - p),
+                 scale);
 }
 
 void append_mpz(std::string& out, const mpz_class& v, int scale) {
@@ -72,8 +73,10 @@ void append_mpz(std::string& out, const mpz_class& v, int scale) {
 }
 
 void append_special(std::string& out, double v) {
-  if (std::isnan(v)) out += "nan";
-  else out += v < 0 ? "-inf" : "inf";
+  if (std::isnan(v))
+    out += "nan";
+  else
+    out += v < 0 ? "-inf" : "inf";
 }
 
 }  // namespace
@@ -122,11 +125,13 @@ void PhysicalFormat::append(std::string& out, uint64_t raw) const {
 
 void PhysicalFormat::append_integer(std::string& out, uint64_t raw) const {
   if (fast_) {
-    const i128 r = is_signed_ ? static_cast<i128>(static_cast<int64_t>(raw)) : static_cast<i128>(raw);
+    const i128 r =
+        is_signed_ ? static_cast<i128>(static_cast<int64_t>(raw)) : static_cast<i128>(raw);
     append_i128(out, r * a_ + b_, scale_);
     return;
   }
-  const mpz_class r = is_signed_ ? mpz_class(static_cast<long>(static_cast<int64_t>(raw))) : from_u64(raw);
+  const mpz_class r =
+      is_signed_ ? mpz_class(static_cast<long>(static_cast<int64_t>(raw))) : from_u64(raw);
   append_mpz(out, r * a_big_ + b_big_, scale_);
 }
 
@@ -137,8 +142,9 @@ void PhysicalFormat::append_float(std::string& out, double v, bool single) const
   }
   if (unscaled_) {
     char buf[64];
-    const std::to_chars_result r =
-        single ? std::to_chars(buf, buf + sizeof buf, static_cast<float>(v)) : std::to_chars(buf, buf + sizeof buf, v);
+    const std::to_chars_result r = single
+                                       ? std::to_chars(buf, buf + sizeof buf, static_cast<float>(v))
+                                       : std::to_chars(buf, buf + sizeof buf, v);
     out.append(buf, r.ptr);
     return;
   }

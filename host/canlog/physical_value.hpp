@@ -44,7 +44,7 @@ class PhysicalFormat {
   mpz_class b_big_;
   DbcNumber factor_;
   DbcNumber offset_;
-  bool unscaled_;    // factor 1, offset 0
+  bool unscaled_;  // factor 1, offset 0
   double factor_value_;
   double offset_value_;
 };

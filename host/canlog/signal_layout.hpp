@@ -23,7 +23,8 @@ SignalSpan signal_span(const DbcSignal& s);
 
 // The raw value's 64-bit pattern (sign-extended for a signed signal) from
 // `data`, which must hold span.last_byte + 1 bytes.
-inline uint64_t read_raw(const SignalSpan& span, int length, bool intel, bool is_signed, const uint8_t* data) {
+inline uint64_t read_raw(const SignalSpan& span, int length, bool intel, bool is_signed,
+                         const uint8_t* data) {
   __extension__ typedef unsigned __int128 u128;
   u128 acc = 0;
   if (intel) {

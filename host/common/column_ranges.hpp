@@ -12,7 +12,8 @@ namespace kingpin::host {
 
 class ColumnRanges {
  public:
-  explicit ColumnRanges(size_t columns) : any_(columns, false), lo_(columns, 0.0), hi_(columns, 0.0) {}
+  explicit ColumnRanges(size_t columns)
+      : any_(columns, false), lo_(columns, 0.0), hi_(columns, 0.0) {}
 
   // `Record`: any indexable sequence of std::optional<double>, `columns` long.
   template <typename Record>

@@ -15,7 +15,8 @@ namespace kingpin::host {
 inline void append_csv_number(std::string& line, double v) {
   char buf[40];
   const int n = std::snprintf(buf, sizeof buf, "%.10g", v == 0.0 ? 0.0 : v);
-  if (n < 0 || static_cast<size_t>(n) >= sizeof buf) throw std::logic_error("append_csv_number: snprintf");
+  if (n < 0 || static_cast<size_t>(n) >= sizeof buf)
+    throw std::logic_error("append_csv_number: snprintf");
   line.append(buf, static_cast<size_t>(n));
 }
 

@@ -50,7 +50,9 @@ struct Dual {
   friend constexpr Dual operator+(const Dual& a, const Dual& b) { return {a.v + b.v, a.d + b.d}; }
   friend constexpr Dual operator-(const Dual& a, const Dual& b) { return {a.v - b.v, a.d - b.d}; }
   friend constexpr Dual operator-(const Dual& a) { return {-a.v, -a.d}; }
-  friend constexpr Dual operator*(const Dual& a, const Dual& b) { return {a.v * b.v, a.d * b.v + a.v * b.d}; }
+  friend constexpr Dual operator*(const Dual& a, const Dual& b) {
+    return {a.v * b.v, a.d * b.v + a.v * b.d};
+  }
   friend constexpr Dual operator/(const Dual& a, const Dual& b) {
     const double q = a.v / b.v;
     return {q, (a.d - q * b.d) / b.v};

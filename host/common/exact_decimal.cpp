@@ -113,7 +113,8 @@ std::string format_decimal(int64_t mantissa, int scale) {
   const bool negative = mantissa < 0;
   // Digits of |mantissa| without negating INT64_MIN.
   std::string digits;
-  uint64_t u = negative ? static_cast<uint64_t>(-(mantissa + 1)) + 1u : static_cast<uint64_t>(mantissa);
+  uint64_t u =
+      negative ? static_cast<uint64_t>(-(mantissa + 1)) + 1u : static_cast<uint64_t>(mantissa);
   do {
     digits.insert(digits.begin(), static_cast<char>('0' + u % 10));
     u /= 10;
@@ -166,7 +167,8 @@ std::optional<Decimal> scale_raw(int64_t raw, const Decimal& factor, const Decim
   int64_t a = 0;
   int64_t b = 0;
   int64_t sum = 0;
-  if (!mul(raw, factor.mantissa, a) || !mul(a, pf, a) || !mul(offset.mantissa, po, b) || !add(a, b, sum))
+  if (!mul(raw, factor.mantissa, a) || !mul(a, pf, a) || !mul(offset.mantissa, po, b) ||
+      !add(a, b, sum))
     return std::nullopt;
   return Decimal{sum, scale};
 }

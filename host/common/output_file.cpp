@@ -87,7 +87,9 @@ std::vector<const OutputFile*>& open_outputs() {
 // "/resolved/dir/name" for `target` (a file that may not exist yet).
 std::string identity_of(const std::string& target) {
   const size_t slash = target.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : target.substr(0, slash);
+  const std::string dir = slash == std::string::npos ? "."
+                          : slash == 0               ? "/"
+                                                     : target.substr(0, slash);
   char resolved[PATH_MAX];
   const std::string base = slash == std::string::npos ? target : target.substr(slash + 1);
   return (::realpath(dir.c_str(), resolved) != nullptr ? std::string(resolved) : dir) + "/" + base;
@@ -104,7 +106,8 @@ mode_t creation_mode() {
 OutputFile::OutputFile(const std::string& path, const std::string& what,
                        const std::vector<std::string>& inputs)
     : path_(path), what_(what), target_(path) {
-  if (path.empty()) throw InputError(what + ": the file name is empty (write - for standard output)");
+  if (path.empty())
+    throw InputError(what + ": the file name is empty (write - for standard output)");
   struct stat out {};
   const bool exists = ::stat(path.c_str(), &out) == 0;
   mode_t mode = creation_mode();

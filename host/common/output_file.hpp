@@ -52,7 +52,7 @@ class OutputFile {
  private:
   [[noreturn]] void fail(const std::string& doing, int error) const;
 
-  std::string path_;      // as the user gave it, for messages
+  std::string path_;  // as the user gave it, for messages
   std::string what_;
   std::string target_;    // what commit() replaces (a link's target)
   std::string identity_;  // the target's directory, resolved, and name

@@ -28,8 +28,8 @@ using Interval = IntervalTpl<double>;
 template <typename T>
 struct CornerDesignTpl {
   // All zero but the rack axis, +X until a [rack] table says otherwise.
-  CornerGeometry<T> geometry{{}, {}, T(0), T(0), {T(1), T(0), T(0)}, false, T(0), false,
-                             Body::lower_arm};
+  CornerGeometry<T> geometry{{},    {},   T(0),  T(0),           {T(1), T(0), T(0)},
+                             false, T(0), false, Body::lower_arm};
   T static_camber_deg = T(0);
   bool steered = false;  // a rack moves the tie-rod inner ([rack] given)
   // The rack direction as given (re-framed), before normalising: what a

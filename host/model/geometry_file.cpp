@@ -1,5 +1,6 @@
 #include "model/geometry_file.hpp"
 
+#include <toml++/toml.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -11,15 +12,14 @@
 #include <string_view>
 #include <utility>
 #include <vector>
-#include <toml++/toml.h>
 
 #include "common/degrees.hpp"
 #include "common/format_fixed.hpp"
 #include "common/input_error.hpp"
 #include "common/input_file.hpp"
 #include "common/printable.hpp"
-#include "model/input_limits.hpp"
 #include "kinematics/make_linkage.hpp"
+#include "model/input_limits.hpp"
 #include "model/toml_fields.hpp"
 #include "model/toml_nesting.hpp"
 
@@ -37,7 +37,6 @@ constexpr double kMaxTableSpanMm = 10000.0;
 // Integers beyond 2^53 are not all doubles: such a one is refused, not rounded.
 constexpr int64_t kMaxExactInteger = int64_t{1} << 53;
 
-
 // Reads one file's tables, failing with "<path>:<line>: <key>: <problem>".
 // Keys are named relative to the tables read; `prefix` (e.g. "front.") is
 // put before them, and `map` re-frames every point and direction read.
@@ -46,30 +45,26 @@ class Reader {
   explicit Reader(const std::string& path, std::string prefix = "", PointMap map = {})
       : path_(path), prefix_(std::move(prefix)), map_(map) {}
 
-  [[noreturn]] void fail(int line, const std::string& key,
-                         const std::string& problem) const {
+  [[noreturn]] void fail(int line, const std::string& key, const std::string& problem) const {
     std::string where = path_;
     if (line > 0) where += ":" + std::to_string(line);
-    const std::string full = !key.empty() && key[0] == '[' ? "[" + prefix_ + key.substr(1) : prefix_ + key;
+    const std::string full =
+        !key.empty() && key[0] == '[' ? "[" + prefix_ + key.substr(1) : prefix_ + key;
     throw InputError(where + ": " + full + ": " + problem);
   }
 
   const PointMap& map() const { return map_; }
   const std::string& prefix() const { return prefix_; }
 
-  static int line_of(const toml::node& n) {
-    return static_cast<int>(n.source().begin.line);
-  }
+  static int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
 
-  const toml::table* table(const toml::table& root, const char* name,
-                           bool required) const {
+  const toml::table* table(const toml::table& root, const char* name, bool required) const {
     const toml::node* n = root.get(name);
     if (n == nullptr) {
       if (required) fail(0, std::string("[") + name + "]", "missing table");
       return nullptr;
     }
-    if (!n->is_table())
-      fail(line_of(*n), name, "expected a table [" + prefix_ + name + "]");
+    if (!n->is_table()) fail(line_of(*n), name, "expected a table [" + prefix_ + name + "]");
     return n->as_table();
   }
 
@@ -82,57 +77,59 @@ class Reader {
         std::string list;
         for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
         // The key as the file spells it may be megabytes long: cut.
-        const std::string full = table_name.empty() ? printable(key.str())
-                                                    : table_name + "." + printable(key.str());
+        const std::string full =
+            table_name.empty() ? printable(key.str()) : table_name + "." + printable(key.str());
         fail(line_of(node), full,
-             "unknown key" + (table_name.empty() ? std::string(" (tables are ") : " (expected one of ") +
-                 list + ")");
+             "unknown key" +
+                 (table_name.empty() ? std::string(" (tables are ") : " (expected one of ") + list +
+                 ")");
       }
     }
   }
 
-  const toml::node* find(const toml::table& t, const std::string& table_name,
-                         const char* key, bool required) const {
+  const toml::node* find(const toml::table& t, const std::string& table_name, const char* key,
+                         bool required) const {
     const toml::node* n = t.get(key);
-    if (n == nullptr && required)
-      fail(line_of(t), table_name + "." + key, "missing key");
+    if (n == nullptr && required) fail(line_of(t), table_name + "." + key, "missing key");
     return n;
   }
 
   double number(const toml::node& n, const std::string& key) const {
     if (!n.is_number()) fail(line_of(n), key, "expected a number");
     const double v = exact_value(n, key, "");
-    if (!std::isfinite(v)) fail(line_of(n), key, "expected a finite number, got " + format_value(v));
+    if (!std::isfinite(v))
+      fail(line_of(n), key, "expected a finite number, got " + format_value(v));
     return v;
   }
 
-  double number(const toml::table& t, const std::string& table_name,
-                const char* key) const {
+  double number(const toml::table& t, const std::string& table_name, const char* key) const {
     return number(*find(t, table_name, key, true), table_name + "." + key);
   }
 
   // An array of `count` finite numbers; with `bound` (a phrase for the
   // message), each within +-kMaxFileCoordinateMm.
-  void numbers(const toml::node& n, const std::string& key, int count,
-               const char* what, double* out, const char* bound = nullptr) const {
+  void numbers(const toml::node& n, const std::string& key, int count, const char* what,
+               double* out, const char* bound = nullptr) const {
     const toml::array* a = n.as_array();
     if (a == nullptr || static_cast<int>(a->size()) != count) {
-      const std::string got = a == nullptr ? "not an array"
-                                           : std::to_string(a->size()) + " elements";
+      const std::string got =
+          a == nullptr ? "not an array" : std::to_string(a->size()) + " elements";
       fail(line_of(n), key, std::string("expected ") + what + ", got " + got);
     }
     for (int i = 0; i < count; ++i) {
       const toml::node& e = *a->get(static_cast<size_t>(i));
       if (!e.is_number())
-        fail(line_of(e), key, std::string("expected ") + what + ", element " +
-                                   std::to_string(i + 1) + " is not a number");
+        fail(line_of(e), key,
+             std::string("expected ") + what + ", element " + std::to_string(i + 1) +
+                 " is not a number");
       out[i] = exact_value(e, key, "element " + std::to_string(i + 1) + ", ");
       if (!std::isfinite(out[i]))
-        fail(line_of(e), key, "expected finite numbers, element " +
-                                  std::to_string(i + 1) + " is " + format_value(out[i]));
+        fail(line_of(e), key,
+             "expected finite numbers, element " + std::to_string(i + 1) + " is " +
+                 format_value(out[i]));
       if (bound != nullptr && !(std::fabs(out[i]) <= kMaxFileCoordinateMm))
-        fail(line_of(e), key, "element " + std::to_string(i + 1) + " is " + format_fixed(out[i], 4) +
-                                  ": " + bound);
+        fail(line_of(e), key,
+             "element " + std::to_string(i + 1) + " is " + format_fixed(out[i], 4) + ": " + bound);
     }
   }
 
@@ -149,8 +146,9 @@ class Reader {
     if (!(v[0] < v[1])) fail(line_of(n), key, "min must be less than max");
     for (const double e : v)
       if (std::fabs(e) > kMaxTableSpanMm)
-        fail(line_of(n), key, format_g(e) + " mm is beyond the tables' limit of +-" +
-                                  format_g(kMaxTableSpanMm) + " mm");
+        fail(line_of(n), key,
+             format_g(e) + " mm is beyond the tables' limit of +-" + format_g(kMaxTableSpanMm) +
+                 " mm");
     return {v[0], v[1]};
   }
 
@@ -165,9 +163,10 @@ class Reader {
     if (const toml::value<int64_t>* i = n.as_integer()) {
       const int64_t v = i->get();
       if (v > kMaxExactInteger || v < -kMaxExactInteger)
-        fail(line_of(n), key, what + std::to_string(v) +
-                                  " cannot be held exactly (integers must lie within +-2^53 = "
-                                  "9007199254740992; write a float such as 9.1e15 to round it)");
+        fail(line_of(n), key,
+             what + std::to_string(v) +
+                 " cannot be held exactly (integers must lie within +-2^53 = "
+                 "9007199254740992; write a float such as 9.1e15 to round it)");
       return static_cast<double>(v);
     }
     return n.as_floating_point()->get();
@@ -196,7 +195,8 @@ void read_wheel(const Reader& r, const toml::table& t, LoadedCorner& g) {
   r.only_keys(t, "wheel", {"static_camber", "static_toe", "radius"});
   const double camber = r.number(t, "wheel", "static_camber");
   const double toe = r.number(t, "wheel", "static_toe");
-  for (const auto& [value, key] : {std::pair{camber, "static_camber"}, std::pair{toe, "static_toe"}})
+  for (const auto& [value, key] :
+       {std::pair{camber, "static_camber"}, std::pair{toe, "static_toe"}})
     if (std::fabs(value) >= kMaxStaticAngleDeg)
       r.fail(Reader::line_of(*t.get(key)), std::string("wheel.") + key,
              "must lie strictly within +-45 degrees");
@@ -204,7 +204,8 @@ void read_wheel(const Reader& r, const toml::table& t, LoadedCorner& g) {
   g.design.geometry.static_toe_deg = toe;
   const double c = camber * kRadPerDeg;
   const double a = toe * kRadPerDeg;
-  g.design.geometry.spin_axis = {std::cos(c) * std::cos(a), -std::sin(c), std::cos(c) * std::sin(a)};
+  g.design.geometry.spin_axis = {std::cos(c) * std::cos(a), -std::sin(c),
+                                 std::cos(c) * std::sin(a)};
   const Vec3<double>& wc = g.design.geometry.points.at(PointId::wheel_centre);
   if (const toml::node* n = t.get("radius")) {
     g.design.geometry.wheel_radius = r.number(*n, "wheel.radius");
@@ -234,12 +235,15 @@ void read_optional(const Reader& r, const toml::table& root, LoadedCorner& g) {
       g.source.rack_axis_line = Reader::line_of(*n);
       // Scaled by the largest component first, so [1e200, 1e200, 0] is a
       // direction like any other, not an overflow.
-      const double scale = std::max({std::fabs(given[0]), std::fabs(given[1]), std::fabs(given[2])});
-      if (!(scale > 0.0)) r.fail(g.source.rack_axis_line, "rack.axis", "must not be the zero vector");
+      const double scale =
+          std::max({std::fabs(given[0]), std::fabs(given[1]), std::fabs(given[2])});
+      if (!(scale > 0.0))
+        r.fail(g.source.rack_axis_line, "rack.axis", "must not be the zero vector");
       const Vec3<double> a =
           r.map().direction({given[0] / scale, given[1] / scale, given[2] / scale});
       const double len = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
-      if (!(len > 1e-9)) r.fail(g.source.rack_axis_line, "rack.axis", "must not be the zero vector");
+      if (!(len > 1e-9))
+        r.fail(g.source.rack_axis_line, "rack.axis", "must not be the zero vector");
       g.design.rack_axis_given = a;
       g.design.geometry.rack_axis = {a.x / len, a.y / len, a.z / len};
     }
@@ -249,7 +253,8 @@ void read_optional(const Reader& r, const toml::table& root, LoadedCorner& g) {
     if (const toml::node* n = t->get("track")) {
       g.design.geometry.has_track = true;
       g.design.geometry.track = r.number(*n, "vehicle.track");
-      if (!(g.design.geometry.track > 0.0)) r.fail(Reader::line_of(*n), "vehicle.track", "must be positive (mm)");
+      if (!(g.design.geometry.track > 0.0))
+        r.fail(Reader::line_of(*n), "vehicle.track", "must be positive (mm)");
     }
   }
   if (const toml::table* t = r.table(root, "damper", false)) {
@@ -259,7 +264,8 @@ void read_optional(const Reader& r, const toml::table& root, LoadedCorner& g) {
     const toml::node* arm_point = r.find(*t, "damper", "arm_point", true);
     const toml::node* arm = r.find(*t, "damper", "arm", true);
     g.design.geometry.points.at(PointId::damper_chassis) = r.point(*chassis, "damper.chassis");
-    g.design.geometry.points.at(PointId::damper_arm_point) = r.point(*arm_point, "damper.arm_point");
+    g.design.geometry.points.at(PointId::damper_arm_point) =
+        r.point(*arm_point, "damper.arm_point");
     g.source.point_line[index_of(PointId::damper_chassis)] = Reader::line_of(*chassis);
     g.source.point_line[index_of(PointId::damper_arm_point)] = Reader::line_of(*arm_point);
     const std::string which = arm->value<std::string>().value_or("");
@@ -269,7 +275,8 @@ void read_optional(const Reader& r, const toml::table& root, LoadedCorner& g) {
   }
   if (const toml::table* t = r.table(root, "tables", false)) {
     r.only_keys(*t, "tables", {"travel", "rack"});
-    if (const toml::node* n = t->get("travel")) g.design.table_travel = r.interval(*n, "tables.travel");
+    if (const toml::node* n = t->get("travel"))
+      g.design.table_travel = r.interval(*n, "tables.travel");
     if (const toml::node* n = t->get("rack")) {
       g.design.table_rack = r.interval(*n, "tables.rack");
       if (!g.design.steered)
@@ -293,7 +300,8 @@ void read_sensor(const Reader& r, const toml::table& root, LoadedCorner& g) {
   if (kind == "damper" && !g.design.geometry.has_damper)
     r.fail(g.source.sensor_line, "sensor.kind",
            "\"damper\" needs the damper's pick-up points: add a [" + r.prefix() + "damper] table");
-  g.design.sensor = kind == "damper" ? tables::TravelInput::damper : tables::TravelInput::wheel_travel;
+  g.design.sensor =
+      kind == "damper" ? tables::TravelInput::damper : tables::TravelInput::wheel_travel;
 }
 
 }  // namespace
@@ -306,8 +314,8 @@ toml::table parse_toml(std::string_view text, const std::string& path) {
                        std::to_string(deep->count) + " parts (kingpin's files have at most 4; " +
                        "the limit is " + std::to_string(kMaxKeyParts) + ")");
     throw InputError(where + "arrays or inline tables nested " + std::to_string(deep->count) +
-                     " deep (kingpin's files need 1; the limit is " +
-                     std::to_string(kMaxBrackets) + ")");
+                     " deep (kingpin's files need 1; the limit is " + std::to_string(kMaxBrackets) +
+                     ")");
   }
   try {
     return toml::parse(text, path);
@@ -459,7 +467,8 @@ std::string describe(const CornerGeometry<double>& g, const SourceMap& source,
              "wheel.static_camber, wheel.static_toe and the radius (" +
              format_fixed(g.wheel_radius, 4) + " mm) lies " + format_fixed(c.value, 4) +
              " mm from the origin; the origin must be the design contact-patch centre "
-             "(tolerance " + std::to_string(kContactPointToleranceMm) + " mm)";
+             "(tolerance " +
+             std::to_string(kContactPointToleranceMm) + " mm)";
     case GeometryFault::design_locked:
       return "inconsistent design position: the linkage cannot move from it (its "
              "constraint Jacobian is singular); check the arms and the tie rod";
@@ -472,8 +481,10 @@ std::string describe(const CornerGeometry<double>& g, const SourceMap& source,
       return "coincides with " + source.key_of(c.point_a) + ": the damper has no length";
     case GeometryFault::out_of_range:
       return "lies outside the coordinate range every engine supports: each coordinate within +-" +
-             std::to_string(kMaxCoordinateMm) + " mm of the origin (the design contact-patch "
-             "centre), got " + format_fixed(c.value, 4) + " mm";
+             std::to_string(kMaxCoordinateMm) +
+             " mm of the origin (the design contact-patch "
+             "centre), got " +
+             format_fixed(c.value, 4) + " mm";
     case GeometryFault::bad_track:
       key = "vehicle.track";
       return "must be positive (mm)";
@@ -500,8 +511,8 @@ Linkage<double> build_linkage(const CornerDesign& design, const SourceMap& sourc
   int line = 0;
   std::string key;
   const std::string problem = describe(design.geometry, source, check, line, key);
-  throw InputError(source.path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + key +
-                   ": " + problem + source.fault_note);
+  throw InputError(source.path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + key + ": " +
+                   problem + source.fault_note);
 }
 
 Linkage<double> build_linkage(const LoadedCorner& corner) {

@@ -6,9 +6,9 @@
 #include <string>
 #include <string_view>
 
+#include "common/math_double.hpp"
 #include "kinematics/corner_geometry.hpp"
 #include "kinematics/linkage.hpp"
-#include "common/math_double.hpp"
 #include "model/corner_design.hpp"
 #include "model/source_map.hpp"
 
@@ -19,7 +19,7 @@ namespace kingpin::host {
 // (directions are not shifted). The identity for a corner file; a vehicle
 // file's axle tables are re-framed by it (vehicle/).
 struct PointMap {
-  int axis[3] = {0, 1, 2};          // which given coordinate becomes x, y, z
+  int axis[3] = {0, 1, 2};  // which given coordinate becomes x, y, z
   double sign[3] = {1.0, 1.0, 1.0};
   Vec3<double> shift = {0.0, 0.0, 0.0};
 

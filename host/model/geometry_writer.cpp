@@ -8,7 +8,8 @@ namespace kingpin::host {
 namespace {
 
 std::string point(const Vec3<double>& p) {
-  return "[" + shortest_decimal(p.x) + ", " + shortest_decimal(p.y) + ", " + shortest_decimal(p.z) + "]";
+  return "[" + shortest_decimal(p.x) + ", " + shortest_decimal(p.y) + ", " + shortest_decimal(p.z) +
+         "]";
 }
 
 }  // namespace
@@ -24,7 +25,8 @@ std::string shortest_decimal(double v) {
 
 void write_geometry(std::ostream& out, const CornerDesign& g, const std::string& comment) {
   std::istringstream lines(comment);
-  for (std::string line; std::getline(lines, line);) out << (line.empty() ? "#" : "# " + line) << '\n';
+  for (std::string line; std::getline(lines, line);)
+    out << (line.empty() ? "#" : "# " + line) << '\n';
   const CornerGeometry<double>& c = g.geometry;
   const Hardpoints<double>& h = c.points;
   out << "\n[hardpoints]\n";
@@ -47,9 +49,11 @@ void write_geometry(std::ostream& out, const CornerDesign& g, const std::string&
   if (g.table_travel || g.table_rack) {
     out << "\n[tables]\n";
     if (g.table_travel)
-      out << "travel = [" << shortest_decimal(g.table_travel->min) << ", " << shortest_decimal(g.table_travel->max) << "]\n";
+      out << "travel = [" << shortest_decimal(g.table_travel->min) << ", "
+          << shortest_decimal(g.table_travel->max) << "]\n";
     if (g.table_rack)
-      out << "rack   = [" << shortest_decimal(g.table_rack->min) << ", " << shortest_decimal(g.table_rack->max) << "]\n";
+      out << "rack   = [" << shortest_decimal(g.table_rack->min) << ", "
+          << shortest_decimal(g.table_rack->max) << "]\n";
   }
   if (g.sensor == tables::TravelInput::damper) out << "\n[sensor]\nkind = \"damper\"\n";
 }

@@ -87,10 +87,11 @@ std::string unreachable_message(const Linkage<double>& k, const Pose<double>& po
     if (rack_varies) s += "rack " + format_fixed(t.rack, 2);
     return s;
   };
-  std::string msg = "travel " + format_fixed(failed.travel, 2) + " mm, rack " + format_fixed(failed.rack, 2) +
-                    " mm cannot be reached (a link cannot close): along this path the linkage closes from " +
-                    end(span.low_found, span.low, "beyond the search span") + " to " +
-                    end(span.high_found, span.high, "beyond the search span") + " mm";
+  std::string msg =
+      "travel " + format_fixed(failed.travel, 2) + " mm, rack " + format_fixed(failed.rack, 2) +
+      " mm cannot be reached (a link cannot close): along this path the linkage closes from " +
+      end(span.low_found, span.low, "beyond the search span") + " to " +
+      end(span.high_found, span.high, "beyond the search span") + " mm";
   if (travel_varies && !rack_varies) msg += " at rack " + format_fixed(failed.rack, 2) + " mm";
   if (rack_varies && !travel_varies) msg += " at travel " + format_fixed(failed.travel, 2) + " mm";
   return msg;

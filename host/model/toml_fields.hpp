@@ -7,10 +7,10 @@
 // short message.
 #pragma once
 
+#include <toml++/toml.h>
 #include <initializer_list>
 #include <string>
 #include <string_view>
-#include <toml++/toml.h>
 
 #include "common/printable.hpp"
 #include "model/geometry_file.hpp"

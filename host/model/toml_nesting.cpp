@@ -9,8 +9,20 @@ constexpr size_t kStartMax = 40;  // characters of a chain's start quoted
 
 bool is_word_char(char c) {
   switch (c) {
-    case ' ': case '\t': case '\r': case '\n': case '.': case '"': case '\'': case '#':
-    case '=': case ',': case '[': case ']': case '{': case '}':
+    case ' ':
+    case '\t':
+    case '\r':
+    case '\n':
+    case '.':
+    case '"':
+    case '\'':
+    case '#':
+    case '=':
+    case ',':
+    case '[':
+    case ']':
+    case '{':
+    case '}':
       return false;
     default:
       return true;

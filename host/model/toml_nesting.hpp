@@ -21,7 +21,8 @@ struct TomlNesting {
   enum class Kind { key_parts, brackets } kind;
   int line;           // 1-based, where the chain or the bracket starts
   long count;         // its parts, or the bracket depth reached
-  std::string start;  // the key up to the part past the limit, printable() (at most 40 characters), and "..."
+  std::string start;  // the key up to the part past the limit, printable() (at most 40 characters),
+                      // and "..."
 };
 
 // The first chain of more than `max_parts` parts, or bracket nesting deeper

@@ -16,7 +16,8 @@ std::string value_text(const can::CanFrame& f, const can::SignalSpec& s) {
 }
 
 double value_of(const can::CanFrame& f, const can::SignalSpec& s) {
-  return static_cast<double>(can::get_signed(f.data, s.start, s.length)) * s.factor_num / s.factor_den;
+  return static_cast<double>(can::get_signed(f.data, s.start, s.length)) * s.factor_num /
+         s.factor_den;
 }
 
 bool flag(const can::CanFrame& f, const can::SignalSpec& s) {
@@ -26,18 +27,21 @@ bool flag(const can::CanFrame& f, const can::SignalSpec& s) {
 }  // namespace
 
 const char* const kReplayHeader =
-    "timestamp,corner,camber_deg,toe_deg,caster_deg,kpi_deg,scrub_mm,trail_mm,valid,sensor_fault,clamped,"
+    "timestamp,corner,camber_deg,toe_deg,caster_deg,kpi_deg,scrub_mm,trail_mm,valid,sensor_fault,"
+    "clamped,"
     "rack_stale";
 
-const char* const kReplayRoadHeader = ",road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg";
+const char* const kReplayRoadHeader =
+    ",road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg";
 
 std::string replay_csv_row(const ReplayRow& r) {
   using namespace can::signal;
   const can::CanFrame& a = r.alignment;
   const can::CanFrame& s = r.steering;
   std::string line = format_log_time(r.time_us) + "," + can::kCornerNames[r.corner];
-  for (const auto& [frame, spec] : {std::pair{&a, &kCamber}, std::pair{&a, &kToe}, std::pair{&a, &kCaster},
-                                    std::pair{&s, &kKpi}, std::pair{&s, &kScrub}, std::pair{&s, &kTrail}})
+  for (const auto& [frame, spec] :
+       {std::pair{&a, &kCamber}, std::pair{&a, &kToe}, std::pair{&a, &kCaster},
+        std::pair{&s, &kKpi}, std::pair{&s, &kScrub}, std::pair{&s, &kTrail}})
     line += "," + value_text(*frame, *spec);
   for (const can::SignalSpec* spec : {&kValid, &kSensorFault, &kClamped, &kRackStale})
     line += flag(a, *spec) ? ",1" : ",0";
@@ -48,7 +52,8 @@ std::string replay_csv_row(const ReplayRow& r) {
   else
     line += ",,,";
   if (r.attitude)
-    for (const can::SignalSpec* spec : {&kRoll, &kPitch, &kWarp}) line += "," + value_text(*r.attitude, *spec);
+    for (const can::SignalSpec* spec : {&kRoll, &kPitch, &kWarp})
+      line += "," + value_text(*r.attitude, *spec);
   else
     line += ",,,";
   return line;
@@ -56,10 +61,11 @@ std::string replay_csv_row(const ReplayRow& r) {
 
 ReplayDecoded decode_replay_row(const ReplayRow& r) {
   using namespace can::signal;
-  return {value_of(r.alignment, kCamber), value_of(r.alignment, kToe),   value_of(r.alignment, kCaster),
-          value_of(r.steering, kKpi),     value_of(r.steering, kScrub),  value_of(r.steering, kTrail),
-          flag(r.alignment, kValid),      flag(r.alignment, kSensorFault), flag(r.alignment, kClamped),
-          flag(r.alignment, kRackStale)};
+  return {value_of(r.alignment, kCamber), value_of(r.alignment, kToe),
+          value_of(r.alignment, kCaster), value_of(r.steering, kKpi),
+          value_of(r.steering, kScrub),   value_of(r.steering, kTrail),
+          flag(r.alignment, kValid),      flag(r.alignment, kSensorFault),
+          flag(r.alignment, kClamped),    flag(r.alignment, kRackStale)};
 }
 
 Replayer::Replayer(const ModuleTables& tables, std::function<void(const ReplayRow&)> on_row)

@@ -20,10 +20,10 @@
 #include <optional>
 #include <string>
 
-#include "canlog/candump_log.hpp"
-#include "can/can_frame.hpp"
-#include "module/module.hpp"
 #include "calibration/module_setup.hpp"
+#include "can/can_frame.hpp"
+#include "canlog/candump_log.hpp"
+#include "module/module.hpp"
 
 namespace kingpin::host {
 
@@ -31,11 +31,11 @@ namespace kingpin::host {
 inline constexpr uint64_t kGapTickedUs = 1000000;
 
 struct ReplayRow {
-  uint64_t time_us;            // log time of the frame (or tick) that made the module send
-  int corner;                  // 0..3: FL, FR, RL, RR
-  can::CanFrame alignment;     // as the module sent them
+  uint64_t time_us;         // log time of the frame (or tick) that made the module send
+  int corner;               // 0..3: FL, FR, RL, RR
+  can::CanFrame alignment;  // as the module sent them
   can::CanFrame steering;
-  bool road_columns = false;  // the module has the car's geometry
+  bool road_columns = false;              // the module has the car's geometry
   std::optional<can::CanFrame> road;      // the corner's last RoadCamber_xx
   std::optional<can::CanFrame> attitude;  // the last BodyAttitude
 };
@@ -45,7 +45,8 @@ struct ReplayRow {
 extern const char* const kReplayHeader;  // timestamp,corner,camber_deg,...,rack_stale
 // With the car's geometry, after those: camber to the road and the body's
 // attitude (empty before the module's first road frames).
-extern const char* const kReplayRoadHeader;  // ,road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg
+extern const char* const
+    kReplayRoadHeader;  // ,road_camber_deg,road_valid,road_clamped,roll_deg,pitch_deg,warp_deg
 std::string replay_csv_row(const ReplayRow& row);
 
 struct ReplayDecoded {  // a row's values as numbers, for plots and tests
@@ -65,7 +66,7 @@ class Replayer final : public module::FrameSink, public module::Clock {
   const module::Counters& counters() const { return module_.counters(); }
   uint64_t frames() const { return frames_; }
   uint64_t extended_frames() const { return extended_; }  // and remote, error, CAN FD
-  uint64_t long_gaps() const { return long_gaps_; }  // gaps ticked for kGapTickedUs only
+  uint64_t long_gaps() const { return long_gaps_; }       // gaps ticked for kGapTickedUs only
   uint64_t rows(int corner) const { return rows_[static_cast<size_t>(corner)]; }
   bool has_status() const { return has_status_; }
   uint8_t last_state() const { return last_state_; }  // ModuleStatus.State of the last status frame

@@ -22,7 +22,8 @@ std::pair<int, std::string> parse_damper_option(const std::string& text) {
 }
 
 void DamperLengths::add(int slot, const CornerDesign& design, const SourceMap& source) {
-  if (slot < 1 || slot >= kSensorSlots) throw InputError("--damper: only FL, FR, RL and RR have dampers");
+  if (slot < 1 || slot >= kSensorSlots)
+    throw InputError("--damper: only FL, FR, RL and RR have dampers");
   if (!design.geometry.has_damper)
     throw InputError(source.path + ": --damper " + kSlotNames[slot] +
                      ": the geometry has no [damper] table to take the length from");
@@ -51,17 +52,20 @@ void DamperLengths::convert(SensorCycle& cycle) {
     double rack = 0.0;
     if (c->steered && rack_raw != can::kNotAvailable) rack = (right ? -rack_raw : rack_raw) * 0.01;
     const Target<double> to = {raw * 0.01, rack};
-    const std::string when = printf_string("%s at t = %.6f s (travel %.2f mm, rack %.2f mm)", kSlotNames[slot],
-                  static_cast<double>(cycle.time_us) * 1e-6, to.travel, to.rack);
+    const std::string when =
+        printf_string("%s at t = %.6f s (travel %.2f mm, rack %.2f mm)", kSlotNames[slot],
+                      static_cast<double>(cycle.time_us) * 1e-6, to.travel, to.rack);
     Pose<double> p = c->pose;
     if (march(c->linkage, p, c->at, to).status != SolveStatus::ok)
       throw InputError(c->path + ": --damper " + when + ": the linkage cannot reach that pose");
     c->pose = p;
     c->at = to;
-    const std::optional<int32_t> length = sensor_raw(damper_length(c->linkage, p) - c->design_length);
+    const std::optional<int32_t> length =
+        sensor_raw(damper_length(c->linkage, p) - c->design_length);
     if (!length)
-      throw InputError(c->path + ": --damper " + when +
-                       ": the damper's length change is outside the signal's range -327.67..327.67 mm");
+      throw InputError(
+          c->path + ": --damper " + when +
+          ": the damper's length change is outside the signal's range -327.67..327.67 mm");
     raw = *length;
   }
 }

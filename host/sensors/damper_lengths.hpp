@@ -10,8 +10,8 @@
 #include <memory>
 #include <string>
 
-#include "kinematics/linkage.hpp"
 #include "common/math_double.hpp"
+#include "kinematics/linkage.hpp"
 #include "model/geometry_file.hpp"
 #include "sensors/sensor_stream.hpp"
 
@@ -36,7 +36,7 @@ class DamperLengths {
     Linkage<double> linkage{};
     bool steered = false;
     double design_length = 0.0;
-    Pose<double> pose{};      // the last solved pose, the next solve's start
+    Pose<double> pose{};  // the last solved pose, the next solve's start
     Target<double> at{0.0, 0.0};
   };
   std::array<std::shared_ptr<Corner>, kSensorSlots> corners_{};

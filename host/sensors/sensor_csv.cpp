@@ -27,7 +27,8 @@ std::vector<std::string> split(const std::string& line) {
   size_t from = 0;
   for (;;) {
     const size_t comma = line.find(',', from);
-    out.push_back(trim(line.substr(from, comma == std::string::npos ? std::string::npos : comma - from)));
+    out.push_back(
+        trim(line.substr(from, comma == std::string::npos ? std::string::npos : comma - from)));
     if (comma == std::string::npos) return out;
     from = comma + 1;
   }
@@ -83,15 +84,17 @@ std::vector<SensorCsvRow> read_sensor_csv(std::istream& in, const std::string& p
     row.cycle.time_us = static_cast<uint64_t>(*us);
     if (!rows.empty() && row.cycle.time_us <= rows.back().cycle.time_us)
       fail(line, "time_s " + f[0] + " is not after the previous row's (line " +
-                     std::to_string(rows.back().line) + "): times must increase strictly (to the microsecond)");
+                     std::to_string(rows.back().line) +
+                     "): times must increase strictly (to the microsecond)");
     for (int c = 1; c < 6; ++c) {
       const std::string& v = f[static_cast<size_t>(c)];
       int32_t raw = can::kNotAvailable;
       if (!v.empty()) {
         const auto d = parse_decimal(v);
         if (!d && why_not_decimal(v) != DecimalRefusal::too_large) refuse(line, kColumns[c], v);
-        const auto r = d ? round_scaled(*d, can::signal::kTravel.factor_den, can::signal::kTravel.factor_num)
-                         : std::nullopt;
+        const auto r =
+            d ? round_scaled(*d, can::signal::kTravel.factor_den, can::signal::kTravel.factor_num)
+              : std::nullopt;
         if (!r || *r > INT16_MAX || *r <= can::kNotAvailable)
           fail(line, std::string(kColumns[c]) + " " + v + " mm at time_s " + f[0] +
                          " is outside the signal's range -327.67..327.67 mm");

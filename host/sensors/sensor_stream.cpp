@@ -55,8 +55,9 @@ std::vector<PlannedFault> plan_faults(uint64_t frames, uint64_t corrupt, uint64_
   std::vector<PlannedFault> out;
   if (total == 0) return out;
   if (total > frames)
-    throw InputError("--corrupt " + std::to_string(corrupt) + " and --drop " + std::to_string(drop) +
-                     ": more faults than the " + std::to_string(frames) + " frames to send");
+    throw InputError("--corrupt " + std::to_string(corrupt) + " and --drop " +
+                     std::to_string(drop) + ": more faults than the " + std::to_string(frames) +
+                     " frames to send");
   uint64_t state = seed ? *seed : 0;
   out.reserve(total);
   for (uint64_t j = 0; j < total; ++j) {
@@ -97,7 +98,8 @@ StreamCounts run_sensor_stream(uint64_t cycles, const CycleSource& source, const
       }
       const int32_t raw = c.raw[slot];
       const uint8_t status = raw == can::kNotAvailable ? can::kStatusNotAvailable : can::kStatusOk;
-      StreamFrame f = {c.time_us, can::encode_sensor(kSlotIds[slot], raw, status, counter[slot]), slot, false};
+      StreamFrame f = {c.time_us, can::encode_sensor(kSlotIds[slot], raw, status, counter[slot]),
+                       slot, false};
       counter[slot] = static_cast<uint8_t>((counter[slot] + 1) & 0x0Fu);
       const bool faulty = next_fault < plan.size() && plan[next_fault].frame == index;
       const Fault fault = faulty ? plan[next_fault].fault : Fault::corrupt;

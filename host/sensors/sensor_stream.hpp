@@ -25,8 +25,8 @@
 namespace kingpin::host {
 
 constexpr int kSensorSlots = 5;
-extern const uint32_t kSlotIds[kSensorSlots];        // 0x130, 0x120, 0x121, 0x122, 0x123
-extern const char* const kSlotNames[kSensorSlots];   // RACK, FL, FR, RL, RR
+extern const uint32_t kSlotIds[kSensorSlots];       // 0x130, 0x120, 0x121, 0x122, 0x123
+extern const char* const kSlotNames[kSensorSlots];  // RACK, FL, FR, RL, RR
 
 // "FL", "FR", "RL", "RR" or "RACK" (any case) -> slot; InputError otherwise.
 int parse_sensor_slot(const std::string& name);
@@ -54,8 +54,8 @@ std::vector<PlannedFault> plan_faults(uint64_t frames, uint64_t corrupt, uint64_
 struct FaultOptions {
   uint64_t corrupt = 0;
   uint64_t drop = 0;
-  int stall_slot = -1;      // -1: none
-  uint64_t stall_us = 0;    // frames at or after this time are not sent
+  int stall_slot = -1;    // -1: none
+  uint64_t stall_us = 0;  // frames at or after this time are not sent
   std::optional<uint64_t> seed;
 };
 
@@ -68,17 +68,18 @@ struct StreamFrame {
 
 struct StreamCounts {
   uint64_t cycles = 0;
-  uint64_t written = 0;    // frames emitted, corrupted ones included
+  uint64_t written = 0;  // frames emitted, corrupted ones included
   uint64_t corrupted = 0;
   uint64_t dropped = 0;
-  uint64_t stalled = 0;    // frames the stalled sensor did not send
+  uint64_t stalled = 0;  // frames the stalled sensor did not send
 };
 
 using CycleSource = std::function<SensorCycle(uint64_t index)>;
 
 // Emits the frames of `cycles` cycles in order; `emit` returns false to stop
 // early. Throws InputError when the faults outnumber the frames to send.
-StreamCounts run_sensor_stream(uint64_t cycles, const CycleSource& source, const FaultOptions& faults,
+StreamCounts run_sensor_stream(uint64_t cycles, const CycleSource& source,
+                               const FaultOptions& faults,
                                const std::function<bool(const StreamFrame&)>& emit);
 
 }  // namespace kingpin::host

@@ -30,7 +30,8 @@ bool sleep_until(uint64_t deadline_us) {
     const int r = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
     if (stop_requested()) return false;
     if (r == 0) return true;
-    if (r != EINTR) throw std::runtime_error(std::string("clock_nanosleep failed: ") + std::strerror(r));
+    if (r != EINTR)
+      throw std::runtime_error(std::string("clock_nanosleep failed: ") + std::strerror(r));
   }
 }
 
@@ -54,7 +55,9 @@ void LogSink::finish() {
 }
 
 BusSink::BusSink(const std::string& iface, bool fast)
-    : iface_(iface), fast_(fast), bus_(iface, {}, /*receive_errors=*/false, /*receive_buffer_bytes=*/4096) {
+    : iface_(iface),
+      fast_(fast),
+      bus_(iface, {}, /*receive_errors=*/false, /*receive_buffer_bytes=*/4096) {
   if (!bus_.is_open()) throw std::runtime_error(bus_.last_error());
 }
 
@@ -78,8 +81,8 @@ bool BusSink::write(const StreamFrame& f) {
     const uint64_t now = hal::monotonic_us();
     if (blocked_since == 0) blocked_since = now;
     if (now - blocked_since > kMaxBlockedUs)
-      throw std::runtime_error(iface_ + ": send queue still full after " + std::to_string(kMaxBlockedUs / 1000) +
-                               " ms");
+      throw std::runtime_error(iface_ + ": send queue still full after " +
+                               std::to_string(kMaxBlockedUs / 1000) + " ms");
     if (!sleep_until(now + kRetryUs)) return false;
   }
 }

@@ -24,8 +24,9 @@ size_t sweep_line_length(const SweepRequest& q) { return q.grid ? points(q) : sw
 std::vector<SolvedRow<double>> sweep_exact(const Linkage<double>& k, const SweepRequest& q) {
   std::vector<SolvedRow<double>> rows;
   rows.reserve(sweep_size(q));
-  sweep_solve(k, q, [](double v) { return v; }, k,
-              [&rows](const SolvedRow<double>& row) { rows.push_back(row); });
+  sweep_solve(
+      k, q, [](double v) { return v; }, k,
+      [&rows](const SolvedRow<double>& row) { rows.push_back(row); });
   return rows;
 }
 

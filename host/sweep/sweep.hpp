@@ -4,12 +4,12 @@
 
 #include <vector>
 
-#include "kinematics/characteristics.hpp"
-#include "kinematics/linkage.hpp"
-#include "kinematics/solver.hpp"
 #include "common/math_double.hpp"
 #include "common/range.hpp"
 #include "common/unreachable_error.hpp"
+#include "kinematics/characteristics.hpp"
+#include "kinematics/linkage.hpp"
+#include "kinematics/solver.hpp"
 #include "model/reachable.hpp"
 
 namespace kingpin::host {

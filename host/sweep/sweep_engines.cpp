@@ -1,9 +1,9 @@
 #include "sweep/sweep_engines.hpp"
 
-#include "fixed/fixed_math.hpp"
-#include "common/fixed_convert.hpp"
 #include "calibration/host_tables.hpp"
+#include "common/fixed_convert.hpp"
 #include "common/input_error.hpp"
+#include "fixed/fixed_math.hpp"
 #include "kinematics/make_linkage.hpp"
 #include "tables/corner_tables.hpp"
 
@@ -21,8 +21,8 @@ void sweep_fixed(const CornerDesign& design, const Linkage<double>& exact, const
   });
 }
 
-size_t sweep_table(const CornerDesign& design, const Linkage<double>& exact, const SourceMap& source,
-                   const SweepRequest& q, const SweepRowSink& on_row) {
+size_t sweep_table(const CornerDesign& design, const Linkage<double>& exact,
+                   const SourceMap& source, const SweepRequest& q, const SweepRowSink& on_row) {
   const std::unique_ptr<tables::CornerTables> t = build_corner_tables(design, exact, source);
   size_t clamped = 0;
   const size_t count = sweep_size(q);
@@ -47,14 +47,16 @@ Engine parse_engine(const std::string& name) {
 EngineSweep run_sweep(Engine engine, const CornerDesign& design, const Linkage<double>& exact,
                       const SourceMap& source, const SweepRequest& q, const SweepRowSink& on_row) {
   if (q.rack && !design.steered)
-    throw InputError(source.path + ": --rack: the corner has no [rack] table (a rear corner's "
+    throw InputError(source.path +
+                     ": --rack: the corner has no [rack] table (a rear corner's "
                      "toe link does not move); add [rack] to steer it");
   EngineSweep out;
   out.rows = sweep_size(q);
   switch (engine) {
     case Engine::exact_double:
-      sweep_solve(exact, q, [](double v) { return v; }, exact,
-                  [&on_row](const SolvedRow<double>& row) { on_row(record_of(row)); });
+      sweep_solve(
+          exact, q, [](double v) { return v; }, exact,
+          [&on_row](const SolvedRow<double>& row) { on_row(record_of(row)); });
       break;
     case Engine::fixed_point:
       sweep_fixed(design, exact, source, q, on_row);

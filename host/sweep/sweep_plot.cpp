@@ -19,7 +19,9 @@ struct PanelSpec {
 };
 
 // y against wheel travel.
-PanelSpec against_travel(Column y) { return {Column::travel_mm, y, "wheel travel (mm)", axis_label(info(y))}; }
+PanelSpec against_travel(Column y) {
+  return {Column::travel_mm, y, "wheel travel (mm)", axis_label(info(y))};
+}
 // y against the rack.
 PanelSpec against_rack(Column y) {
   return {Column::rack_mm, y, axis_label(info(Column::rack_mm)), axis_label(info(y))};
@@ -30,7 +32,11 @@ constexpr size_t kPanelsPerRow = 3;
 }  // namespace
 
 SweepPlot::SweepPlot(std::string title, const SweepRequest& q)
-    : title_(std::move(title)), request_(q), data_(dir_.file("data.csv")), data_file_(data_), csv_(data_file_) {}
+    : title_(std::move(title)),
+      request_(q),
+      data_(dir_.file("data.csv")),
+      data_file_(data_),
+      csv_(data_file_) {}
 
 view::Figure SweepPlot::figure() {
   const SweepRequest& q = request_;

@@ -7,8 +7,8 @@
 #include "common/column_ranges.hpp"
 #include "common/format_fixed.hpp"
 #include "common/printf_string.hpp"
-#include "model/column_label.hpp"
 #include "kinematics/characteristics.hpp"
+#include "model/column_label.hpp"
 
 namespace kingpin::host {
 namespace {
@@ -16,9 +16,9 @@ namespace {
 // The characteristics the summary lists, in its order; their labels and
 // units are the registry's.
 constexpr Column kQuantities[] = {
-    Column::camber_deg,       Column::toe_deg,          Column::caster_deg, Column::kpi_deg,
-    Column::steer_deg,        Column::scrub_mm,         Column::trail_mm,   Column::scrub_heading_mm,
-    Column::trail_heading_mm, Column::rc_y,             Column::fvic_x,     Column::fvic_y,
+    Column::camber_deg,       Column::toe_deg,  Column::caster_deg, Column::kpi_deg,
+    Column::steer_deg,        Column::scrub_mm, Column::trail_mm,   Column::scrub_heading_mm,
+    Column::trail_heading_mm, Column::rc_y,     Column::fvic_x,     Column::fvic_y,
     Column::motion_ratio,
 };
 
@@ -35,7 +35,9 @@ std::vector<SweepRecord> around_design(Engine engine, const CornerDesign& design
 }
 
 // The point of columns x, y, z (each present).
-Vec3<double> point(const SweepRecord& r, Column x, Column y, Column z) { return {*r[x], *r[y], *r[z]}; }
+Vec3<double> point(const SweepRecord& r, Column x, Column y, Column z) {
+  return {*r[x], *r[y], *r[z]};
+}
 
 // The sign of the determinant of the two arms' front-view lines (any cut
 // height: the lines' directions do not depend on it); 0 when unknown.
@@ -44,8 +46,10 @@ int front_view_turn(const Hardpoints<double>& h, const SweepRecord& r) {
   using detail::Cut;
   const Vec3<double> ubj = point(r, Column::ubj_x, Column::ubj_y, Column::ubj_z);
   const Vec3<double> lbj = point(r, Column::lbj_x, Column::lbj_y, Column::lbj_z);
-  const auto upper = detail::plane_cut(h.at(PointId::upper_front), h.at(PointId::upper_rear), ubj, Cut::z, 0.0);
-  const auto lower = detail::plane_cut(h.at(PointId::lower_front), h.at(PointId::lower_rear), lbj, Cut::z, 0.0);
+  const auto upper =
+      detail::plane_cut(h.at(PointId::upper_front), h.at(PointId::upper_rear), ubj, Cut::z, 0.0);
+  const auto lower =
+      detail::plane_cut(h.at(PointId::lower_front), h.at(PointId::lower_rear), lbj, Cut::z, 0.0);
   const double det = upper.na * lower.nb - lower.na * upper.nb;
   return det > 0 ? 1 : det < 0 ? -1 : 0;
 }
@@ -108,8 +112,8 @@ void SweepSummary::add(const SweepRecord& r) {
 void SweepSummary::write(std::ostream& out, const DesignPoint& design) const {
   if (rows_ == 0) return;
   out << printf_string("%-26s %12s %14s %14s %12s %12s\n", "characteristic", "at design",
-                       design.has_travel ? "per mm travel" : "", design.has_rack ? "per mm rack" : "",
-                       "min", "max");
+                       design.has_travel ? "per mm travel" : "",
+                       design.has_rack ? "per mm rack" : "", "min", "max");
   for (const Column id : kQuantities) {
     const ColumnInfo& qty = info(id);
     const size_t col = index_of(id);
@@ -119,7 +123,8 @@ void SweepSummary::write(std::ostream& out, const DesignPoint& design) const {
       range = "through infinity: the arms turn parallel in front view between " +
               pose_text(infinity_before_) + " and " + pose_text(infinity_after_);
     } else if (ranges_.any(col)) {
-      range = padded(format_fixed(ranges_.min(col), 4), 12) + " " + padded(format_fixed(ranges_.max(col), 4), 12);
+      range = padded(format_fixed(ranges_.min(col), 4), 12) + " " +
+              padded(format_fixed(ranges_.max(col), 4), 12);
     } else {
       range = std::string(12 - 3, ' ') + "n/a";
     }
@@ -127,19 +132,19 @@ void SweepSummary::write(std::ostream& out, const DesignPoint& design) const {
     const bool slope = !(ic && design.ic_at_infinity);
     const std::string dt = design.has_travel && slope ? number(design.per_mm_travel[id], 6) : "";
     const std::string dr = design.has_rack && slope ? number(design.per_mm_rack[id], 6) : "";
-    out << padded(summary_label(qty), -26) << " " << padded(at, 12) << " " << padded(dt, 14) << " " << padded(dr, 14)
-        << " " << range << '\n';
+    out << padded(summary_label(qty), -26) << " " << padded(at, 12) << " " << padded(dt, 14) << " "
+        << padded(dr, 14) << " " << range << '\n';
   }
   if (solver_rows_) {
     out << printf_string(
-                  "%zu poses; solver: at most %.0f iterations per pose, worst residual %.2e mm; "
-                  "gradients by central difference of +-%g mm at design\n",
-                  rows_, worst_iterations_, worst_residual_, kGradientStep);
+        "%zu poses; solver: at most %.0f iterations per pose, worst residual %.2e mm; "
+        "gradients by central difference of +-%g mm at design\n",
+        rows_, worst_iterations_, worst_residual_, kGradientStep);
   } else {
     out << printf_string(
-                  "%zu poses, estimated from the tables; gradients by central difference of "
-                  "+-%g mm at design\n",
-                  rows_, kGradientStep);
+        "%zu poses, estimated from the tables; gradients by central difference of "
+        "+-%g mm at design\n",
+        rows_, kGradientStep);
   }
 }
 

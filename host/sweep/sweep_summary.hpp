@@ -49,12 +49,12 @@ class SweepSummary {
   size_t line_;
   size_t rows_ = 0;
   ColumnRanges ranges_;
-  int previous_turn_ = 0;      // in this grid line
+  int previous_turn_ = 0;  // in this grid line
   SweepRecord last_{};
-  bool infinity_ = false;      // the first crossing: between these two rows
+  bool infinity_ = false;  // the first crossing: between these two rows
   SweepRecord infinity_before_{};
   SweepRecord infinity_after_{};
-  bool solver_rows_ = false;   // the first row has iterations (not the table engine)
+  bool solver_rows_ = false;  // the first row has iterations (not the table engine)
   double worst_iterations_ = 0.0;
   double worst_residual_ = 0.0;
 };

@@ -5,6 +5,7 @@
 
 namespace kingpin::host {
 
-template std::optional<double> ackermann_pct(const double&, const double&, const double&, const double&);
+template std::optional<double> ackermann_pct(const double&, const double&, const double&,
+                                             const double&);
 
 }  // namespace kingpin::host

@@ -18,6 +18,7 @@ constexpr double kMinAckermannSteerDeg = 0.1;
 // the design wheelbase and track in mm. Templated on the car's number type:
 // defined in ackermann_impl.hpp, instantiated for double in the .cpp.
 template <typename T>
-std::optional<T> ackermann_pct(const T& left_deg, const T& right_deg, const T& wheelbase, const T& track);
+std::optional<T> ackermann_pct(const T& left_deg, const T& right_deg, const T& wheelbase,
+                               const T& track);
 
 }  // namespace kingpin::host

@@ -11,7 +11,8 @@
 namespace kingpin::host {
 
 template <typename T>
-std::optional<T> ackermann_pct(const T& left_deg, const T& right_deg, const T& wheelbase, const T& track) {
+std::optional<T> ackermann_pct(const T& left_deg, const T& right_deg, const T& wheelbase,
+                               const T& track) {
   using std::atan2;
   using std::cos;
   using std::sin;

@@ -5,10 +5,11 @@
 
 namespace kingpin::host {
 
-template std::optional<double> side_anti_pct(const CornerModel&, const Characteristics<double>&, Axle, Mount,
-                                             const double&, const VehicleData&, const GroundFrame&);
+template std::optional<double> side_anti_pct(const CornerModel&, const Characteristics<double>&,
+                                             Axle, Mount, const double&, const VehicleData&,
+                                             const GroundFrame&);
 template std::optional<double> axle_anti_pct(const AxleModel&, const Characteristics<double>&,
-                                             const Characteristics<double>&, Axle, Mount, const double&,
-                                             const VehicleData&, const GroundFrame&);
+                                             const Characteristics<double>&, Axle, Mount,
+                                             const double&, const VehicleData&, const GroundFrame&);
 
 }  // namespace kingpin::host

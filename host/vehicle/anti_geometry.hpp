@@ -26,13 +26,15 @@ namespace kingpin::host {
 
 // One side's value; `at` says where the torque is reacted.
 template <typename T>
-std::optional<T> side_anti_pct(const CornerModelTpl<T>& m, const Characteristics<T>& c, Axle axle, Mount at,
-                               const T& share, const VehicleDataTpl<T>& car, const GroundFrameTpl<T>& ground);
+std::optional<T> side_anti_pct(const CornerModelTpl<T>& m, const Characteristics<T>& c, Axle axle,
+                               Mount at, const T& share, const VehicleDataTpl<T>& car,
+                               const GroundFrameTpl<T>& ground);
 
 // The axle's: the mean of its two sides'.
 template <typename T>
 std::optional<T> axle_anti_pct(const AxleModelTpl<T>& axle, const Characteristics<T>& left,
-                               const Characteristics<T>& right, Axle which, Mount at, const T& share,
-                               const VehicleDataTpl<T>& car, const GroundFrameTpl<T>& ground);
+                               const Characteristics<T>& right, Axle which, Mount at,
+                               const T& share, const VehicleDataTpl<T>& car,
+                               const GroundFrameTpl<T>& ground);
 
 }  // namespace kingpin::host

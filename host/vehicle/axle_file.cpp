@@ -22,9 +22,9 @@ constexpr double kOriginQuantumMm = 0.001;
 double round_to_quantum(double v) { return std::round(v / kOriginQuantumMm) * kOriginQuantumMm; }
 
 struct AxleTables {
-  const char* name;            // "front"
-  const toml::table* left;     // [front]
-  const toml::table* right;    // [front.right], or nullptr
+  const char* name;          // "front"
+  const toml::table* left;   // [front]
+  const toml::table* right;  // [front.right], or nullptr
 };
 
 // One wheel's corner, read from the tables that describe it: its own
@@ -43,7 +43,10 @@ LoadedCorner read_corner(const std::string& path, const VehicleFrame& frame, con
   auto has = [&](const char* part) { return own && t.right->get(part) != nullptr; };
   LoadedCorner g;
   g.source.path = path;
-  if (has("hardpoints")) right.hardpoints(*t.right, g); else left.hardpoints(*t.left, g);
+  if (has("hardpoints"))
+    right.hardpoints(*t.right, g);
+  else
+    left.hardpoints(*t.left, g);
   if (has("wheel")) {
     right.wheel(*t.right, g);
   } else {
@@ -64,9 +67,12 @@ LoadedCorner read_corner(const std::string& path, const VehicleFrame& frame, con
     // One rack moves both tie-rod inners the same way: for the mirrored
     // right corner, whose rack is minus the car's, its axis is the left's
     // with the vertical and fore-aft parts turned round.
-    g.design.rack_axis_given = {g.design.rack_axis_given.x, -g.design.rack_axis_given.y, -g.design.rack_axis_given.z};
-    g.design.geometry.rack_axis = {g.design.geometry.rack_axis.x, -g.design.geometry.rack_axis.y, -g.design.geometry.rack_axis.z};
-    if (g.design.table_rack) g.design.table_rack = Interval{-g.design.table_rack->max, -g.design.table_rack->min};
+    g.design.rack_axis_given = {g.design.rack_axis_given.x, -g.design.rack_axis_given.y,
+                                -g.design.rack_axis_given.z};
+    g.design.geometry.rack_axis = {g.design.geometry.rack_axis.x, -g.design.geometry.rack_axis.y,
+                                   -g.design.geometry.rack_axis.z};
+    if (g.design.table_rack)
+      g.design.table_rack = Interval{-g.design.table_rack->max, -g.design.table_rack->min};
   }
   return g;
 }
@@ -80,13 +86,15 @@ struct HeightKey {
 
 bool right_sides(const std::string& prefix) {  // "front.right."
   const std::string tail = "right.";
-  return prefix.size() > tail.size() && prefix.compare(prefix.size() - tail.size(), tail.size(), tail) == 0;
+  return prefix.size() > tail.size() &&
+         prefix.compare(prefix.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 HeightKey height_key(const SourceMap& g) {
   if (!right_sides(g.hardpoints_prefix) && right_sides(g.wheel_prefix) && g.radius_line > 0)
     return {g.radius_line, g.wheel_prefix + "wheel.radius"};
-  return {g.point_line[index_of(PointId::wheel_centre)], g.hardpoints_prefix + "hardpoints.wheel_centre"};
+  return {g.point_line[index_of(PointId::wheel_centre)],
+          g.hardpoints_prefix + "hardpoints.wheel_centre"};
 }
 
 [[noreturn]] void fail_at(const SourceMap& g, const HeightKey& k, const std::string& problem) {
@@ -99,7 +107,8 @@ CornerModel place(LoadedCorner g, CornerId id) {
   CornerModel m;
   m.side = id == CornerId::fl || id == CornerId::rl ? 1.0 : -1.0;
   CornerGeometry<double>& c = g.design.geometry;
-  const Vec3<double> cp = contact_point(c.points.at(PointId::wheel_centre), c.spin_axis, c.wheel_radius);
+  const Vec3<double> cp =
+      contact_point(c.points.at(PointId::wheel_centre), c.spin_axis, c.wheel_radius);
   const HeightKey key = height_key(g.source);
   const auto fail = [&](const std::string& problem) { fail_at(g.source, key, problem); };
   if (!(std::fabs(cp.y) <= kGroundToleranceMm))
@@ -108,8 +117,8 @@ CornerModel place(LoadedCorner g, CornerId id) {
          " mm above the ground; it must be on it within 1 mm (frame.ground is the ground's "
          "coordinate on the up axis)");
   if (!(cp.x > 0.0))
-    fail("the " + std::string(corner_name(id)) + " contact patch lies " + format_fixed(-cp.x, 3) + " mm " +
-         (m.side > 0 ? "right" : "left") + " of the car's centre plane: the " +
+    fail("the " + std::string(corner_name(id)) + " contact patch lies " + format_fixed(-cp.x, 3) +
+         " mm " + (m.side > 0 ? "right" : "left") + " of the car's centre plane: the " +
          (m.side > 0 ? "left" : "right") + " wheel must be on the " +
          (m.side > 0 ? "left" : "right") + " (check [frame] left)");
   // A wheel's links are on its own side: a hard point on or across the
@@ -117,12 +126,13 @@ CornerModel place(LoadedCorner g, CornerId id) {
   // cross, all its points shifted across, once gave a 16 mm track and
   // numbers for it).
   for (int i = 0; i < kHardpointCount; ++i) {
-    const double outboard = c.points.at(kPoints[i].id).x;  // from the centre plane: the corner's X before the shift
+    const double outboard =
+        c.points.at(kPoints[i].id).x;  // from the centre plane: the corner's X before the shift
     if (outboard > 0.0) continue;
     const char* own = m.side > 0 ? "left" : "right";
     const char* other = m.side > 0 ? "right" : "left";
-    throw InputError(g.source.path + ":" + std::to_string(g.source.point_line[i]) + ": " + g.source.hardpoints_prefix +
-                     kPoints[i].table + "." + kPoints[i].name + ": " +
+    throw InputError(g.source.path + ":" + std::to_string(g.source.point_line[i]) + ": " +
+                     g.source.hardpoints_prefix + kPoints[i].table + "." + kPoints[i].name + ": " +
                      (outboard == 0.0 ? std::string("lies on the car's centre plane")
                                       : "lies " + format_fixed(-outboard, 3) + " mm " + other +
                                             " of the car's centre plane") +
@@ -132,17 +142,20 @@ CornerModel place(LoadedCorner g, CornerId id) {
   m.lateral = round_to_quantum(cp.x);
   // Rounded, the origin must stay off the centre plane (lateral > 0).
   if (!(m.lateral > 0.0))
-    fail("the " + std::string(corner_name(id)) + " contact patch lies " + format_fixed(cp.x, 4) + " mm " +
-         (m.side > 0 ? "left" : "right") + " of the car's centre plane, on it to the 0.001 mm a corner's "
-         "origin is rounded to: the " + (m.side > 0 ? "left" : "right") + " wheel must be on the " +
+    fail("the " + std::string(corner_name(id)) + " contact patch lies " + format_fixed(cp.x, 4) +
+         " mm " + (m.side > 0 ? "left" : "right") +
+         " of the car's centre plane, on it to the 0.001 mm a corner's "
+         "origin is rounded to: the " +
+         (m.side > 0 ? "left" : "right") + " wheel must be on the " +
          (m.side > 0 ? "left" : "right") + " (check [frame] left)");
   m.forward = round_to_quantum(cp.z);
   m.ground_offset = cp.y;
   const Vec3<double> origin = {m.lateral, 0.0, m.forward};
   for (Vec3<double>& p : c.points.point) p = p - origin;
-  g.source.fault_note = std::string(" (the ") + corner_name(id) + " wheel" +
-                 (id == CornerId::fr || id == CornerId::rr ? ", in the right side's mirrored frame" : "") +
-                 ")";
+  g.source.fault_note =
+      std::string(" (the ") + corner_name(id) + " wheel" +
+      (id == CornerId::fr || id == CornerId::rr ? ", in the right side's mirrored frame" : "") +
+      ")";
   m.design = g.design;
   m.source = std::move(g.source);
   return m;
@@ -178,20 +191,23 @@ AxleModel read_axle(const std::string& path, const VehicleFrame& frame, const to
   // Contact patch to contact patch, as the hard points put them.
   const CornerGeometry<double>& lg = l.design.geometry;
   const CornerGeometry<double>& rg = r.design.geometry;
-  const Vec3<double> lcp = l.to_body(contact_point(lg.points.at(PointId::wheel_centre), lg.spin_axis, lg.wheel_radius));
-  const Vec3<double> rcp = r.to_body(contact_point(rg.points.at(PointId::wheel_centre), rg.spin_axis, rg.wheel_radius));
+  const Vec3<double> lcp =
+      l.to_body(contact_point(lg.points.at(PointId::wheel_centre), lg.spin_axis, lg.wheel_radius));
+  const Vec3<double> rcp =
+      r.to_body(contact_point(rg.points.at(PointId::wheel_centre), rg.spin_axis, rg.wheel_radius));
   a.track = lcp.y - rcp.y;
   if (!(std::fabs(l.ground_offset - r.ground_offset) <= kGroundToleranceMm))
     fail_at(r.source, height_key(r.source),
-            "the " + std::string(corner_name(corner_of(axle, Side::right))) + " wheel meets the ground " +
-                format_fixed(r.ground_offset - l.ground_offset, 3) +
+            "the " + std::string(corner_name(corner_of(axle, Side::right))) +
+                " wheel meets the ground " + format_fixed(r.ground_offset - l.ground_offset, 3) +
                 " mm above the left; left and right must meet it at one height within 1 mm");
   for (CornerModel* m : {&l, &r}) {
     m->design.geometry.has_track = true;
     m->design.geometry.track = a.track;
     m->linkage = build_linkage(m->design, m->source);
   }
-  a.x = 0.5 * (l.to_body(lg.points.at(PointId::wheel_centre)).x + r.to_body(rg.points.at(PointId::wheel_centre)).x);
+  a.x = 0.5 * (l.to_body(lg.points.at(PointId::wheel_centre)).x +
+               r.to_body(rg.points.at(PointId::wheel_centre)).x);
   return a;
 }
 

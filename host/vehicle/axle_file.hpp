@@ -16,6 +16,7 @@
 namespace kingpin::host {
 
 // Not present when the file has no such axle (the front is required).
-AxleModel read_axle(const std::string& path, const VehicleFrame& frame, const toml::table& root, Axle axle);
+AxleModel read_axle(const std::string& path, const VehicleFrame& frame, const toml::table& root,
+                    Axle axle);
 
 }  // namespace kingpin::host

@@ -6,6 +6,7 @@
 namespace kingpin::host {
 
 template AxleRollCentre axle_roll_centre(const AxleModel&, const Characteristics<double>&,
-                                         const Characteristics<double>&, const GroundFrame&, const double&);
+                                         const Characteristics<double>&, const GroundFrame&,
+                                         const double&);
 
 }  // namespace kingpin::host

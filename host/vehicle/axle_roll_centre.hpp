@@ -30,7 +30,7 @@ using AxleRollCentre = AxleRollCentreTpl<double>;
 // `ground_height`: the ground's height along the normal (wheel_on_ground.hpp).
 template <typename T>
 AxleRollCentreTpl<T> axle_roll_centre(const AxleModelTpl<T>& axle, const Characteristics<T>& left,
-                                      const Characteristics<T>& right, const GroundFrameTpl<T>& ground,
-                                      const T& ground_height);
+                                      const Characteristics<T>& right,
+                                      const GroundFrameTpl<T>& ground, const T& ground_height);
 
 }  // namespace kingpin::host

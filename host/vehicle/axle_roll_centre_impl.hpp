@@ -18,7 +18,9 @@ struct Line2 {  // in the body's (y, z) plane
 };
 
 template <typename T>
-T cross2(const T& ay, const T& az, const T& by, const T& bz) { return ay * bz - az * by; }
+T cross2(const T& ay, const T& az, const T& by, const T& bz) {
+  return ay * bz - az * by;
+}
 
 template <typename T>
 Line2<T> front_view_line(const CornerModelTpl<T>& m, const Characteristics<T>& c) {
@@ -43,8 +45,8 @@ Line2<T> front_view_line(const CornerModelTpl<T>& m, const Characteristics<T>& c
 
 template <typename T>
 AxleRollCentreTpl<T> axle_roll_centre(const AxleModelTpl<T>& axle, const Characteristics<T>& left,
-                                      const Characteristics<T>& right, const GroundFrameTpl<T>& ground,
-                                      const T& ground_height) {
+                                      const Characteristics<T>& right,
+                                      const GroundFrameTpl<T>& ground, const T& ground_height) {
   using roll_centre_detail::cross2;
   using std::hypot;
   const roll_centre_detail::Line2<T> a = roll_centre_detail::front_view_line(axle.side[0], left);
@@ -65,7 +67,8 @@ AxleRollCentreTpl<T> axle_roll_centre(const AxleModelTpl<T>& axle, const Charact
     y = T(0);
     z = a.pz + (T(0) - a.py) * a.dz / a.dy;
   }
-  const T x = T(0.5) * (axle.side[0].to_body(left.contact_point).x + axle.side[1].to_body(right.contact_point).x);
+  const T x = T(0.5) * (axle.side[0].to_body(left.contact_point).x +
+                        axle.side[1].to_body(right.contact_point).x);
   const Vec3<T> rc = {x, y, z};
   return {dot(ground.normal, rc) - ground_height, y};
 }

@@ -18,7 +18,9 @@ std::string reach_text(const CornerModel& m, CornerId id, const CornerState& s) 
     from = s.at;
   }
   const ReachableSpan span = reachable_span(m.linkage, pose, from, {1.0, 0.0});
-  const auto end = [](bool found, double v) { return found ? format_fixed(v, 2) : std::string("beyond"); };
+  const auto end = [](bool found, double v) {
+    return found ? format_fixed(v, 2) : std::string("beyond");
+  };
   return std::string(corner_name(id)) + " travel " + end(span.low_found, span.low.travel) + " to " +
          end(span.high_found, span.high.travel) + " mm";
 }

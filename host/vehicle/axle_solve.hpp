@@ -70,7 +70,7 @@ using AxleGoal = AxleGoalTpl<double>;
 // the bounds), the axle, both wheels' reachable travel and how near the
 // patches came.
 template <typename T>
-void solve_axle(const AxleModelTpl<T>& axle, Axle which, const AxleGoalTpl<T>& goal, AxleStateTpl<T>& state,
-                const std::string& pose);
+void solve_axle(const AxleModelTpl<T>& axle, Axle which, const AxleGoalTpl<T>& goal,
+                AxleStateTpl<T>& state, const std::string& pose);
 
 }  // namespace kingpin::host

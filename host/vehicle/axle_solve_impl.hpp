@@ -26,7 +26,8 @@ std::string reach_text(const CornerModel& m, CornerId id, const CornerState& s);
 
 template <typename T>
 CornerState in_double(const CornerStateTpl<T>& s) {
-  return {kinematics_cast::pose<double>(s.pose), kinematics_cast::target<double>(s.at), s.iterations};
+  return {kinematics_cast::pose<double>(s.pose), kinematics_cast::target<double>(s.at),
+          s.iterations};
 }
 
 // The contact patch's height on the ground of body normal n.
@@ -63,7 +64,8 @@ struct AxleTry {
   bool move(AxleStateTpl<T>& state, const T& d) const {
     CornerStateTpl<T> left = state.side[0];
     CornerStateTpl<T> right = state.side[1];
-    const bool ok = try_move(axle.side[0], left, target(0, d)) && try_move(axle.side[1], right, target(1, d));
+    const bool ok =
+        try_move(axle.side[0], left, target(0, d)) && try_move(axle.side[1], right, target(1, d));
     // The work is counted either way.
     state.side[0].iterations = left.iterations;
     state.side[1].iterations = right.iterations;
@@ -75,7 +77,8 @@ struct AxleTry {
 
   // F: the left contact patch's height over the right's.
   T f(const AxleStateTpl<T>& state) const {
-    return height_of(axle.side[0], state.side[0], goal.normal) - height_of(axle.side[1], state.side[1], goal.normal);
+    return height_of(axle.side[0], state.side[0], goal.normal) -
+           height_of(axle.side[1], state.side[1], goal.normal);
   }
 
   // The slope F'(d) = dG_left/dtravel + dG_right/dtravel along n; false
@@ -121,8 +124,8 @@ AxleStateTpl<T> design_state(const AxleModelTpl<T>& axle) {
 }
 
 template <typename T>
-void solve_axle(const AxleModelTpl<T>& axle, Axle which, const AxleGoalTpl<T>& goal, AxleStateTpl<T>& state,
-                const std::string& pose) {
+void solve_axle(const AxleModelTpl<T>& axle, Axle which, const AxleGoalTpl<T>& goal,
+                AxleStateTpl<T>& state, const std::string& pose) {
   using axle_detail::axle_name;
   using axle_detail::in_double;
   using axle_detail::reach_text;
@@ -147,15 +150,18 @@ void solve_axle(const AxleModelTpl<T>& axle, Axle which, const AxleGoalTpl<T>& g
       for (int side = 0; side < 2; ++side) {
         const CornerModelTpl<T>& m = axle.side[static_cast<size_t>(side)];
         Pose<T> trial = state.side[side].pose;
-        if (march(m.linkage, trial, state.side[side].at, axle_try.target(side, T(0))).status != SolveStatus::ok) {
+        if (march(m.linkage, trial, state.side[side].at, axle_try.target(side, T(0))).status !=
+            SolveStatus::ok) {
           const CornerState at = in_double(state.side[side]);
-          throw UnreachableError(pose + ": the " + std::string(corner_name(corner_of(which, static_cast<Side>(side)))) +
-                                 " wheel's " +
-                                 unreachable_message(kinematics_cast::linkage<double>(m.linkage), at.pose, at.at,
-                                                     kinematics_cast::target<double>(axle_try.target(side, T(0)))));
+          throw UnreachableError(
+              pose + ": the " +
+              std::string(corner_name(corner_of(which, static_cast<Side>(side)))) + " wheel's " +
+              unreachable_message(kinematics_cast::linkage<double>(m.linkage), at.pose, at.at,
+                                  kinematics_cast::target<double>(axle_try.target(side, T(0)))));
         }
       }
-      throw UnreachableError(pose + ": the " + axle_name(which) + " wheels cannot reach their mean travel " +
+      throw UnreachableError(pose + ": the " + axle_name(which) +
+                             " wheels cannot reach their mean travel " +
                              format_fixed(static_cast<double>(goal.mean_travel), 2) + " mm");
     }
     d = h < kMaxAxleHalvings ? d / T(2) : T(0);
@@ -209,10 +215,10 @@ void solve_axle(const AxleModelTpl<T>& axle, Axle which, const AxleGoalTpl<T>& g
       " contact patches do not come onto one ground plane within the wheels' reach (mean travel " +
       format_fixed(static_cast<double>(goal.mean_travel), 2) + " mm; " +
       reach_text(axle.side[0].template cast<double>(), left_id, left) + ", " +
-      reach_text(axle.side[1].template cast<double>(), right_id, right) + "); nearest: " +
-      format_fixed(std::fabs(static_cast<double>(f)), 2) + " mm apart at " + corner_name(left_id) + " travel " +
-      format_fixed(left.at.travel, 2) + " mm, " + corner_name(right_id) + " " + format_fixed(right.at.travel, 2) +
-      " mm");
+      reach_text(axle.side[1].template cast<double>(), right_id, right) +
+      "); nearest: " + format_fixed(std::fabs(static_cast<double>(f)), 2) + " mm apart at " +
+      corner_name(left_id) + " travel " + format_fixed(left.at.travel, 2) + " mm, " +
+      corner_name(right_id) + " " + format_fixed(right.at.travel, 2) + " mm");
 }
 
 }  // namespace kingpin::host

@@ -82,9 +82,9 @@ template <typename T>
 struct AxleModelTpl {
   bool present = false;
   std::array<CornerModelTpl<T>, 2> side;  // left, right
-  T track = T(0);  // design, contact patch to contact patch, mm
-  T x = T(0);      // body x of the axle: the mean of its wheel centres'
-  bool steered = false;  // [front.rack]
+  T track = T(0);                         // design, contact patch to contact patch, mm
+  T x = T(0);                             // body x of the axle: the mean of its wheel centres'
+  bool steered = false;                   // [front.rack]
 
   template <typename U>
   AxleModelTpl<U> cast() const;
@@ -95,15 +95,15 @@ enum class Mount : unsigned char { outboard, inboard };
 
 template <typename T>
 struct VehicleDataTpl {
-  T wheelbase = T(0);       // mm, front to rear wheel centres
-  T cg_height = T(0);       // mm above the ground
-  T cg_from_front = T(0);   // mm behind the front axle
+  T wheelbase = T(0);          // mm, front to rear wheel centres
+  T cg_height = T(0);          // mm above the ground
+  T cg_from_front = T(0);      // mm behind the front axle
   T front_brake_share = T(0);  // of the braking force, 0..1
   T front_drive_share = T(0);  // of the drive force, 0..1
   std::array<Mount, 2> brakes = {Mount::outboard, Mount::outboard};  // front, rear
   std::array<Mount, 2> drive = {Mount::inboard, Mount::inboard};     // front, rear
   bool has_rack_ratio = false;
-  T rack_ratio = T(0);      // mm of rack per steering-wheel turn (counter-clockwise: +rack)
+  T rack_ratio = T(0);  // mm of rack per steering-wheel turn (counter-clockwise: +rack)
 
   template <typename U>
   VehicleDataTpl<U> cast() const;
@@ -131,7 +131,8 @@ struct CarTpl {
   Vec3<T> contact_patch(CornerId c) const {
     const CornerModelTpl<T>& m = corner(c);
     const CornerGeometry<T>& g = m.design.geometry;
-    const Vec3<T> b = m.to_body(contact_point(g.points.at(PointId::wheel_centre), g.spin_axis, g.wheel_radius));
+    const Vec3<T> b =
+        m.to_body(contact_point(g.points.at(PointId::wheel_centre), g.spin_axis, g.wheel_radius));
     return {b.x, b.y, T(0)};
   }
   // Body x of the centre of gravity.

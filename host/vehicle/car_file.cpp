@@ -26,6 +26,8 @@ Car parse_car(std::string_view text, const std::string& path) {
   return car;
 }
 
-Car load_car(const std::string& path) { return parse_car(read_text_file(path, "vehicle file"), path); }
+Car load_car(const std::string& path) {
+  return parse_car(read_text_file(path, "vehicle file"), path);
+}
 
 }  // namespace kingpin::host

@@ -26,7 +26,8 @@ CornerId parse_corner(const std::vector<std::string>& arguments) {
   }
   std::string got;
   for (const std::string& s : w) got += (got.empty() ? "" : " ") + s;
-  throw InputError("expected a wheel: front|rear [left|right], or fl, fr, rl, rr; got '" + printable(got) + "'");
+  throw InputError("expected a wheel: front|rear [left|right], or fl, fr, rl, rr; got '" +
+                   printable(got) + "'");
 }
 
 std::string CarWheel::source() const { return car.path + " " + corner_name(id); }

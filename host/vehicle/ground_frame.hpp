@@ -17,7 +17,8 @@ struct GroundFrameTpl {
   // Each number by static_cast<U>.
   template <typename U>
   GroundFrameTpl<U> cast() const {
-    return {kinematics_cast::vec<U>(normal), kinematics_cast::vec<U>(forward), kinematics_cast::vec<U>(left)};
+    return {kinematics_cast::vec<U>(normal), kinematics_cast::vec<U>(forward),
+            kinematics_cast::vec<U>(left)};
   }
 };
 using GroundFrame = GroundFrameTpl<double>;

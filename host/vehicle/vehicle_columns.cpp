@@ -10,10 +10,12 @@ const std::vector<std::string> kNames = [] {
   for (const CarColumnInfo& k : kCarColumns) c.push_back(k.name);
   for (int k = 0; k < 4; ++k)
     for (const ColumnInfo& w : kColumns)
-      if (in_wheel(w)) c.push_back(std::string(corner_prefix(static_cast<CornerId>(k))) + "_" + w.name);
+      if (in_wheel(w))
+        c.push_back(std::string(corner_prefix(static_cast<CornerId>(k))) + "_" + w.name);
   for (const Axle a : {Axle::front, Axle::rear})
     for (const AxleColumnInfo& x : kAxleColumns)
-      if (has_column(a, x)) c.push_back(std::string(a == Axle::front ? "front_" : "rear_") + x.name);
+      if (has_column(a, x))
+        c.push_back(std::string(a == Axle::front ? "front_" : "rear_") + x.name);
   return c;
 }();
 

@@ -49,7 +49,13 @@ inline constexpr CarColumnInfo kCarColumns[] = {
 
 // An axle's columns, in CSV order (each axle has those flagged for it).
 enum class AxleColumn : uint8_t {
-  rc_height_mm, rc_lateral_mm, track_mm, ackermann_pct, anti_dive_pct, anti_lift_pct, anti_squat_pct,
+  rc_height_mm,
+  rc_lateral_mm,
+  track_mm,
+  ackermann_pct,
+  anti_dive_pct,
+  anti_lift_pct,
+  anti_squat_pct,
 };
 
 struct AxleColumnInfo {
@@ -75,13 +81,17 @@ inline constexpr AxleColumnInfo kAxleColumns[] = {
     {AxleColumn::anti_dive_pct, "anti_dive_pct", "anti-dive", "%", nullptr, true, false,
      [](const AxleValues& v, Axle) { return v.anti_brake_pct; }},
     {AxleColumn::anti_lift_pct, "anti_lift_pct", "anti-lift", "%", nullptr, true, true,
-     [](const AxleValues& v, Axle a) { return a == Axle::front ? v.anti_drive_pct : v.anti_brake_pct; }},
+     [](const AxleValues& v, Axle a) {
+       return a == Axle::front ? v.anti_drive_pct : v.anti_brake_pct;
+     }},
     {AxleColumn::anti_squat_pct, "anti_squat_pct", "anti-squat", "%", nullptr, false, true,
      [](const AxleValues& v, Axle) { return v.anti_drive_pct; }},
 };
 
 // Whether axle a has column c.
-constexpr bool has_column(Axle a, const AxleColumnInfo& c) { return a == Axle::front ? c.front : c.rear; }
+constexpr bool has_column(Axle a, const AxleColumnInfo& c) {
+  return a == Axle::front ? c.front : c.rear;
+}
 
 namespace detail_vehicle_columns {
 
@@ -99,7 +109,8 @@ constexpr std::array<size_t, N + 1> places(const Info (&table)[N], Keep keep) {
 }
 
 inline constexpr auto kWheel = places(kColumns, [](const ColumnInfo& c) { return in_wheel(c); });
-inline constexpr auto kFront = places(kAxleColumns, [](const AxleColumnInfo& c) { return c.front; });
+inline constexpr auto kFront =
+    places(kAxleColumns, [](const AxleColumnInfo& c) { return c.front; });
 inline constexpr auto kRear = places(kAxleColumns, [](const AxleColumnInfo& c) { return c.rear; });
 inline constexpr size_t kCar = sizeof kCarColumns / sizeof kCarColumns[0];
 

@@ -19,14 +19,16 @@ Mount read_mount(const TomlFields& f, const toml::table& t, const char* key, Mou
   const std::string v = f.text(*n, full);
   if (v == "inboard") return Mount::inboard;
   if (v == "outboard") return Mount::outboard;
-  f.fail(TomlFields::line_of(*n), full, "expected \"inboard\" or \"outboard\", got \"" + printable(v) + "\"");
+  f.fail(TomlFields::line_of(*n), full,
+         "expected \"inboard\" or \"outboard\", got \"" + printable(v) + "\"");
 }
 
 double read_share(const TomlFields& f, const toml::table& t, const char* key) {
   const toml::node* n = f.find(t, "vehicle", key, true);
   const double v = f.number(*n, std::string("vehicle.") + key);
   if (!(v >= 0.0 && v <= 1.0))
-    f.fail(TomlFields::line_of(*n), std::string("vehicle.") + key, "must lie within 0..1 (a fraction, not %)");
+    f.fail(TomlFields::line_of(*n), std::string("vehicle.") + key,
+           "must lie within 0..1 (a fraction, not %)");
   return v;
 }
 
@@ -47,10 +49,13 @@ VehicleData read_vehicle_data(const TomlFields& f, const toml::table& root, cons
       f.fail(TomlFields::line_of(*n), "vehicle.wheelbase", "must lie within 10..100000 mm");
     if (rear && !(std::fabs(d.wheelbase - from_centres) <= kWheelbaseToleranceMm))
       f.fail(TomlFields::line_of(*n), "vehicle.wheelbase",
-             format_fixed(d.wheelbase, 3) + " mm, but the wheel centres are " + format_fixed(from_centres, 3) +
+             format_fixed(d.wheelbase, 3) + " mm, but the wheel centres are " +
+                 format_fixed(from_centres, 3) +
                  " mm apart: leave it out, it comes from the hard points");
   } else {
-    if (!rear) f.fail(TomlFields::line_of(*t), "vehicle.wheelbase", "missing key (needed without a [rear] axle)");
+    if (!rear)
+      f.fail(TomlFields::line_of(*t), "vehicle.wheelbase",
+             "missing key (needed without a [rear] axle)");
     d.wheelbase = from_centres;
   }
   // The wheel centres' spacing is the wheelbase whether typed or not (the
@@ -68,7 +73,8 @@ VehicleData read_vehicle_data(const TomlFields& f, const toml::table& root, cons
   const toml::node* h = f.find(*t, "vehicle", "cg_height", true);
   d.cg_height = f.number(*h, "vehicle.cg_height");
   if (!length_in_range(d.cg_height))
-    f.fail(TomlFields::line_of(*h), "vehicle.cg_height", "must lie within 10..100000 mm above the ground");
+    f.fail(TomlFields::line_of(*h), "vehicle.cg_height",
+           "must lie within 10..100000 mm above the ground");
   const toml::node* from = t->get("cg_from_front");
   const toml::node* share = t->get("front_weight_share");
   if ((from == nullptr) == (share == nullptr))
@@ -84,13 +90,16 @@ VehicleData read_vehicle_data(const TomlFields& f, const toml::table& root, cons
   } else {
     const double w = f.number(*share, "vehicle.front_weight_share");
     if (!(w > 0.0 && w < 1.0))
-      f.fail(TomlFields::line_of(*share), "vehicle.front_weight_share", "must lie strictly within 0..1 (a fraction)");
+      f.fail(TomlFields::line_of(*share), "vehicle.front_weight_share",
+             "must lie strictly within 0..1 (a fraction)");
     d.cg_from_front = (1.0 - w) * d.wheelbase;  // moments about the CG
   }
   d.front_brake_share = read_share(f, *t, "front_brake_share");
   d.front_drive_share = read_share(f, *t, "front_drive_share");
-  d.brakes = {read_mount(f, *t, "front_brakes", Mount::outboard), read_mount(f, *t, "rear_brakes", Mount::outboard)};
-  d.drive = {read_mount(f, *t, "front_drive", Mount::inboard), read_mount(f, *t, "rear_drive", Mount::inboard)};
+  d.brakes = {read_mount(f, *t, "front_brakes", Mount::outboard),
+              read_mount(f, *t, "rear_brakes", Mount::outboard)};
+  d.drive = {read_mount(f, *t, "front_drive", Mount::inboard),
+             read_mount(f, *t, "rear_drive", Mount::inboard)};
   if (const toml::node* n = t->get("rack_ratio")) {
     d.has_rack_ratio = true;
     d.rack_ratio = f.number(*n, "vehicle.rack_ratio");
@@ -98,7 +107,8 @@ VehicleData read_vehicle_data(const TomlFields& f, const toml::table& root, cons
       f.fail(TomlFields::line_of(*n), "vehicle.rack_ratio",
              "must lie within 1..1000 mm per steering-wheel turn, either sign");
     if (!car.axle(Axle::front).steered)
-      f.fail(TomlFields::line_of(*n), "vehicle.rack_ratio", "the front axle has no [front.rack] to move");
+      f.fail(TomlFields::line_of(*n), "vehicle.rack_ratio",
+             "the front axle has no [front.rack] to move");
   }
   return d;
 }

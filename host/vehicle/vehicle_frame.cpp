@@ -31,12 +31,14 @@ VehicleFrame read_frame(const TomlFields& f, const toml::table& root) {
     const std::string text = f.text(*n, key);
     if (!parse_axis(text, frame.axis[r], frame.sign[r]))
       f.fail(TomlFields::line_of(*n), key,
-             "expected \"+x\", \"-x\", \"+y\", \"-y\", \"+z\" or \"-z\", got \"" + printable(text) + "\"");
+             "expected \"+x\", \"-x\", \"+y\", \"-y\", \"+z\" or \"-z\", got \"" + printable(text) +
+                 "\"");
     const int other = used_by[frame.axis[r]];
     if (other >= 0)
       f.fail(TomlFields::line_of(*n), key,
              "\"" + text + "\" is the axis frame." + roles[other] + " already names (\"" +
-                 frame.name(other) + "\"): forward, left and up must be a signed permutation of "
+                 frame.name(other) +
+                 "\"): forward, left and up must be a signed permutation of "
                  "x, y and z");
     used_by[frame.axis[r]] = r;
   }

@@ -31,7 +31,8 @@ std::vector<Panel> heave_panels(bool rear) {
       {axis(Column::camber_deg), {{wheel(CornerId::fl, Column::camber_deg), "front left", false}}},
       {axis(Column::toe_deg), {{wheel(CornerId::fl, Column::toe_deg), "front left", false}}},
       {axis(AxleColumn::track_mm), {{axle(Axle::front, AxleColumn::track_mm), "front", false}}},
-      {axis(AxleColumn::rc_height_mm), {{axle(Axle::front, AxleColumn::rc_height_mm), "front", false}}}};
+      {axis(AxleColumn::rc_height_mm),
+       {{axle(Axle::front, AxleColumn::rc_height_mm), "front", false}}}};
   if (rear) {
     p[0].curves.push_back({wheel(CornerId::rl, Column::camber_deg), "rear left", false});
     p[1].curves.push_back({wheel(CornerId::rl, Column::toe_deg), "rear left", false});
@@ -43,9 +44,11 @@ std::vector<Panel> heave_panels(bool rear) {
 
 std::vector<Panel> roll_panels(bool rear) {
   const Column ground = Column::camber_ground_deg;
-  Panel camber{axis(ground), {{wheel(CornerId::fl, ground), "front left", false},
-                              {wheel(CornerId::fr, ground), "front right", false}}};
-  Panel height{axis(AxleColumn::rc_height_mm), {{axle(Axle::front, AxleColumn::rc_height_mm), "front", false}}};
+  Panel camber{axis(ground),
+               {{wheel(CornerId::fl, ground), "front left", false},
+                {wheel(CornerId::fr, ground), "front right", false}}};
+  Panel height{axis(AxleColumn::rc_height_mm),
+               {{axle(Axle::front, AxleColumn::rc_height_mm), "front", false}}};
   Panel lateral{axis(AxleColumn::rc_lateral_mm),
                 {{axle(Axle::front, AxleColumn::rc_lateral_mm), "front", false}}};
   if (rear) {
@@ -58,10 +61,13 @@ std::vector<Panel> roll_panels(bool rear) {
 }
 
 std::vector<Panel> pitch_panels(bool rear) {
-  Panel travel{"wheel travel (mm, bump +)", {{wheel(CornerId::fl, Column::travel_mm), "front left", false}}};
-  Panel anti{"anti-geometry (%)", {{axle(Axle::front, AxleColumn::anti_dive_pct), "front anti-dive", false},
-                                   {axle(Axle::front, AxleColumn::anti_lift_pct), "front anti-lift", false}}};
-  Panel camber{axis(Column::camber_deg), {{wheel(CornerId::fl, Column::camber_deg), "front left", false}}};
+  Panel travel{"wheel travel (mm, bump +)",
+               {{wheel(CornerId::fl, Column::travel_mm), "front left", false}}};
+  Panel anti{"anti-geometry (%)",
+             {{axle(Axle::front, AxleColumn::anti_dive_pct), "front anti-dive", false},
+              {axle(Axle::front, AxleColumn::anti_lift_pct), "front anti-lift", false}}};
+  Panel camber{axis(Column::camber_deg),
+               {{wheel(CornerId::fl, Column::camber_deg), "front left", false}}};
   if (rear) {
     travel.curves.push_back({wheel(CornerId::rl, Column::travel_mm), "rear left", false});
     anti.curves.push_back({axle(Axle::rear, AxleColumn::anti_lift_pct), "rear anti-lift", false});
@@ -76,7 +82,8 @@ std::vector<Panel> steer_panels(bool ackermann) {
                            {{wheel(CornerId::fl, Column::steer_deg), "front left", false},
                             {wheel(CornerId::fr, Column::steer_deg), "front right", true}}}};
   if (ackermann)
-    p.push_back({axis(AxleColumn::ackermann_pct), {{axle(Axle::front, AxleColumn::ackermann_pct), "front", false}}});
+    p.push_back({axis(AxleColumn::ackermann_pct),
+                 {{axle(Axle::front, AxleColumn::ackermann_pct), "front", false}}});
   return p;
 }
 
@@ -92,8 +99,8 @@ struct Input {
 // "steering-wheel angle -90 to 90 deg", "heave 10 mm" (a fixed one).
 std::string range_text(const Input& in) {
   const Range& r = **in.range;
-  return std::string(in.name) + " " + format_g(r.from) + (swept(*in.range) ? " to " + format_g(r.to) : "") + " " +
-         in.info().unit;
+  return std::string(in.name) + " " + format_g(r.from) +
+         (swept(*in.range) ? " to " + format_g(r.to) : "") + " " + in.info().unit;
 }
 
 std::string joined(const std::vector<const Input*>& inputs) {
@@ -129,16 +136,19 @@ constexpr size_t kPanelsPerRow = 4;
 PlotPage plot_page(const VehicleRequest& q, const Car& car) {
   const bool rear = car.axle(Axle::rear).present;
   const bool steer = q.steer.has_value();
-  std::vector<Input> inputs = {
-      {&q.heave, CarColumn::heave_mm, "heave", heave_panels(rear)},
-      {&q.roll, CarColumn::roll_deg, "roll", roll_panels(rear)},
-      {&q.pitch, CarColumn::pitch_deg, "pitch", pitch_panels(rear)},
-      {steer ? &q.steer : &q.rack, steer ? CarColumn::steering_wheel_deg : CarColumn::rack_mm,
-       steer ? "steering-wheel angle" : "rack", {}}};
+  std::vector<Input> inputs = {{&q.heave, CarColumn::heave_mm, "heave", heave_panels(rear)},
+                               {&q.roll, CarColumn::roll_deg, "roll", roll_panels(rear)},
+                               {&q.pitch, CarColumn::pitch_deg, "pitch", pitch_panels(rear)},
+                               {steer ? &q.steer : &q.rack,
+                                steer ? CarColumn::steering_wheel_deg : CarColumn::rack_mm,
+                                steer ? "steering-wheel angle" : "rack",
+                                {}}};
   std::vector<const Input*> moving, fixed;
   for (const Input& in : inputs) {
-    if (swept(*in.range)) moving.push_back(&in);
-    else if (*in.range && (*in.range)->from != 0.0) fixed.push_back(&in);
+    if (swept(*in.range))
+      moving.push_back(&in);
+    else if (*in.range && (*in.range)->from != 0.0)
+      fixed.push_back(&in);
   }
   // Ackermann % only where the rack alone turns the wheels: any other input
   // away from design adds bump, roll or pitch steer to both wheels' angles,
@@ -164,7 +174,8 @@ PlotPage plot_page(const VehicleRequest& q, const Car& car) {
   for (const Motion& m : rows)
     for (size_t i = 0; i < m.panels.size(); i += kPanelsPerRow) {
       Motion part{m.x_column, m.x_label, {}};
-      for (size_t j = i; j < m.panels.size() && j < i + kPanelsPerRow; ++j) part.panels.push_back(m.panels[j]);
+      for (size_t j = i; j < m.panels.size() && j < i + kPanelsPerRow; ++j)
+        part.panels.push_back(m.panels[j]);
       page.rows.push_back(part);
     }
   return page;
@@ -192,9 +203,7 @@ void keep_drawable(std::vector<Motion>& motions, const ColumnRanges& ranges) {
 }  // namespace
 
 VehiclePlot::VehiclePlot(std::string title, const Car& car, const VehicleRequest& q)
-    : title_(std::move(title)),
-      grid_(q.grid),
-      ranges_(kVehicleColumnCount) {
+    : title_(std::move(title)), grid_(q.grid), ranges_(kVehicleColumnCount) {
   const PlotPage page = plot_page(q, car);
   motions_ = page.rows;
   if (!page.subtitle.empty()) title_ += ": " + page.subtitle;
@@ -219,7 +228,8 @@ void VehiclePlot::add(const VehicleRecord& row) {
   std::string line;
   for (size_t i = 0; i < data_columns_.size(); ++i) {
     if (i > 0) line += ',';
-    if (const std::optional<double>& v = row.values()[data_columns_[i]]) append_csv_number(line, *v);
+    if (const std::optional<double>& v = row.values()[data_columns_[i]])
+      append_csv_number(line, *v);
   }
   csv_ << line << '\n';
   ranges_.add(row.values());
@@ -249,7 +259,8 @@ view::Figure VehiclePlot::figure() {
       panel.x_label = m.x_label;
       panel.y_label = p.y_label;
       for (const Curve& c : p.curves)
-        panel.curves.push_back({data_, x, static_cast<int>(data_column(c.column)), c.negate, c.title});
+        panel.curves.push_back(
+            {data_, x, static_cast<int>(data_column(c.column)), c.negate, c.title});
     }
   }
   return f;

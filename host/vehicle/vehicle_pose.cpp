@@ -7,8 +7,9 @@
 namespace kingpin::host {
 
 std::string describe(const VehicleInputs& in) {
-  return "heave " + format_fixed(in.heave_mm, 2) + " mm, roll " + format_fixed(in.roll_deg, 2) + " deg, pitch " +
-         format_fixed(in.pitch_deg, 2) + " deg, rack " + format_fixed(in.rack_mm, 2) + " mm";
+  return "heave " + format_fixed(in.heave_mm, 2) + " mm, roll " + format_fixed(in.roll_deg, 2) +
+         " deg, pitch " + format_fixed(in.pitch_deg, 2) + " deg, rack " +
+         format_fixed(in.rack_mm, 2) + " mm";
 }
 
 template VehicleState design_state(const Car&);

@@ -65,10 +65,10 @@ void solve_pose(const CarTpl<T>& car, const VehicleInputs& in, VehicleStateTpl<T
 
 template <typename T>
 struct CornerValuesTpl {
-  Target<T> target;              // the corner's own travel and rack
-  Characteristics<T> c;          // as `kingpin sweep` reports them
-  int iterations = 0;            // corner Newton iterations for this pose
-  T camber_ground_deg = T(0);    // camber relative to the ground
+  Target<T> target;            // the corner's own travel and rack
+  Characteristics<T> c;        // as `kingpin sweep` reports them
+  int iterations = 0;          // corner Newton iterations for this pose
+  T camber_ground_deg = T(0);  // camber relative to the ground
 };
 using CornerValues = CornerValuesTpl<double>;
 
@@ -77,9 +77,9 @@ struct AxleValuesTpl {
   std::optional<T> rc_height_mm;
   std::optional<T> rc_lateral_mm;
   std::optional<T> track_mm;
-  std::optional<T> ackermann_pct;    // front only
-  std::optional<T> anti_brake_pct;   // anti-dive (front), anti-lift (rear)
-  std::optional<T> anti_drive_pct;   // anti-lift (front), anti-squat (rear)
+  std::optional<T> ackermann_pct;   // front only
+  std::optional<T> anti_brake_pct;  // anti-dive (front), anti-lift (rear)
+  std::optional<T> anti_drive_pct;  // anti-lift (front), anti-squat (rear)
 };
 using AxleValues = AxleValuesTpl<double>;
 
@@ -87,7 +87,7 @@ template <typename T>
 struct VehicleRowTpl {
   int step = 0;
   VehicleInputs in;
-  std::optional<T> steering_wheel_deg;  // with [vehicle] rack_ratio
+  std::optional<T> steering_wheel_deg;                      // with [vehicle] rack_ratio
   std::array<std::optional<CornerValuesTpl<T>>, 4> corner;  // FL, FR, RL, RR
   std::array<AxleValuesTpl<T>, 2> axle;                     // front, rear
 };
@@ -95,6 +95,7 @@ using VehicleRow = VehicleRowTpl<double>;
 
 // Everything reported of the pose `state` solved for `in`.
 template <typename T>
-VehicleRowTpl<T> evaluate(const CarTpl<T>& car, int step, const VehicleInputs& in, const VehicleStateTpl<T>& state);
+VehicleRowTpl<T> evaluate(const CarTpl<T>& car, int step, const VehicleInputs& in,
+                          const VehicleStateTpl<T>& state);
 
 }  // namespace kingpin::host

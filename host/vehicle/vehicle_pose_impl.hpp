@@ -41,7 +41,8 @@ AxleValuesTpl<T> axle_values(const CarTpl<T>& car, Axle which, const CornerValue
   const AxleRollCentreTpl<T> rc = axle_roll_centre(a, l.c, r.c, ground, height);
   v.rc_height_mm = rc.height;
   v.rc_lateral_mm = rc.lateral;
-  const Vec3<T> across = a.side[0].to_body(l.c.contact_point) - a.side[1].to_body(r.c.contact_point);
+  const Vec3<T> across =
+      a.side[0].to_body(l.c.contact_point) - a.side[1].to_body(r.c.contact_point);
   v.track_mm = dot(ground.left, across);
   if (which == Axle::front && a.steered)
     v.ackermann_pct = ackermann_pct(l.c.steer_deg, -r.c.steer_deg, d.wheelbase, a.track);
@@ -81,12 +82,14 @@ void solve_pose(const CarTpl<T>& car, const VehicleInputs& in, VehicleStateTpl<T
 }
 
 template <typename T>
-VehicleRowTpl<T> evaluate(const CarTpl<T>& car, int step, const VehicleInputs& in, const VehicleStateTpl<T>& state) {
+VehicleRowTpl<T> evaluate(const CarTpl<T>& car, int step, const VehicleInputs& in,
+                          const VehicleStateTpl<T>& state) {
   const GroundFrameTpl<T> ground = ground_frame(in.roll_deg, in.pitch_deg).template cast<T>();
   VehicleRowTpl<T> row;
   row.step = step;
   row.in = in;
-  if (car.data.has_rack_ratio) row.steering_wheel_deg = T(in.rack_mm) / car.data.rack_ratio * T(360.0);
+  if (car.data.has_rack_ratio)
+    row.steering_wheel_deg = T(in.rack_mm) / car.data.rack_ratio * T(360.0);
   for (Axle a : {Axle::front, Axle::rear}) {
     const AxleModelTpl<T>& axle = car.axle(a);
     if (!axle.present) continue;

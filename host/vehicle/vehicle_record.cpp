@@ -10,13 +10,15 @@ VehicleRecord record_of(const VehicleRow& row) {
   for (int k = 0; k < 4; ++k) {
     const std::optional<CornerValues>& v = row.corner[static_cast<size_t>(k)];
     if (!v) continue;
-    const SweepRecord s = corner_record({row.step, v->target, v->c, v->iterations, v->camber_ground_deg});
+    const SweepRecord s =
+        corner_record({row.step, v->target, v->c, v->iterations, v->camber_ground_deg});
     for (const ColumnInfo& c : kColumns)
       if (in_wheel(c)) r[VehicleColumn::wheel(static_cast<CornerId>(k), c.id)] = s[c.id];
   }
   for (const Axle a : {Axle::front, Axle::rear})
     for (const AxleColumnInfo& c : kAxleColumns)
-      if (has_column(a, c)) r[VehicleColumn::axle(a, c.id)] = c.get(row.axle[static_cast<size_t>(a)], a);
+      if (has_column(a, c))
+        r[VehicleColumn::axle(a, c.id)] = c.get(row.axle[static_cast<size_t>(a)], a);
   return r;
 }
 

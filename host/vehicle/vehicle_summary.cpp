@@ -40,8 +40,10 @@ VehicleDesignPoint vehicle_design_point(const Car& car, const VehicleRequest& q)
   const struct {
     std::optional<Range> VehicleRequest::*input;
     const char* per;
-  } inputs[] = {{&VehicleRequest::heave, "per mm heave"},  {&VehicleRequest::roll, "per deg roll"},
-                {&VehicleRequest::pitch, "per deg pitch"}, {&VehicleRequest::rack, "per mm rack"},
+  } inputs[] = {{&VehicleRequest::heave, "per mm heave"},
+                {&VehicleRequest::roll, "per deg roll"},
+                {&VehicleRequest::pitch, "per deg pitch"},
+                {&VehicleRequest::rack, "per mm rack"},
                 {&VehicleRequest::steer, "per deg steering"}};
   for (const auto& in : inputs) {
     if (!swept(q.*in.input)) continue;
@@ -67,17 +69,20 @@ void VehicleSummary::add(const VehicleRecord& r) {
   }
 }
 
-void VehicleSummary::write(std::ostream& out, const Car& car, const VehicleDesignPoint& design) const {
+void VehicleSummary::write(std::ostream& out, const Car& car,
+                           const VehicleDesignPoint& design) const {
   if (rows_ == 0) return;
   std::string head = padded("characteristic", -34) + " " + padded("at design", 12);
   for (const VehicleSlope& s : design.slopes) head += " " + padded(s.per, 16);
   out << head << " " << padded("min", 12) << " " << padded("max", 12) << '\n';
   auto row = [&](const std::string& label, VehicleColumn id) {
     const size_t col = id.index();
-    std::string text = padded(label, -34) + " " + padded(design.value[id] ? number(design.value[id], 4) : "n/a", 12);
+    std::string text = padded(label, -34) + " " +
+                       padded(design.value[id] ? number(design.value[id], 4) : "n/a", 12);
     for (const VehicleSlope& s : design.slopes) text += " " + padded(number(s.slope[id], 6), 16);
     if (ranges_.any(col))
-      text += " " + padded(format_fixed(ranges_.min(col), 4), 12) + " " + padded(format_fixed(ranges_.max(col), 4), 12);
+      text += " " + padded(format_fixed(ranges_.min(col), 4), 12) + " " +
+              padded(format_fixed(ranges_.max(col), 4), 12);
     else
       text += " " + padded("n/a", 12);
     out << text << '\n';
@@ -86,18 +91,20 @@ void VehicleSummary::write(std::ostream& out, const Car& car, const VehicleDesig
     const CornerId id = static_cast<CornerId>(k);
     if (!car.has(id)) continue;
     for (const Column c : kCornerQuantities)
-      row(std::string(corner_prefix(id)) + " " + summary_label(info(c)), VehicleColumn::wheel(id, c));
+      row(std::string(corner_prefix(id)) + " " + summary_label(info(c)),
+          VehicleColumn::wheel(id, c));
   }
   for (const Axle a : {Axle::front, Axle::rear}) {
     if (!car.axle(a).present) continue;
     for (const AxleColumnInfo& c : kAxleColumns)
       if (has_column(a, c))
-        row(std::string(a == Axle::front ? "front " : "rear ") + summary_label(c), VehicleColumn::axle(a, c.id));
+        row(std::string(a == Axle::front ? "front " : "rear ") + summary_label(c),
+            VehicleColumn::axle(a, c.id));
   }
   out << printf_string(
-                "%zu poses; wheels: at most %d corner iterations per pose, worst residual %.2e mm; "
-                "gradients by central difference of +-%g (mm or deg) at design\n",
-                rows_, worst_iterations_, worst_residual_, kGradientStep);
+      "%zu poses; wheels: at most %d corner iterations per pose, worst residual %.2e mm; "
+      "gradients by central difference of +-%g (mm or deg) at design\n",
+      rows_, worst_iterations_, worst_residual_, kGradientStep);
 }
 
 }  // namespace kingpin::host

@@ -38,7 +38,8 @@ std::vector<Axis> axes_of(const VehicleRequest& q, const Car& car) {
     throw InputError(car.path + ": " + (q.rack ? "--rack" : "--steer") +
                      ": the front axle has no [front.rack] table to steer it");
   if (q.steer && !car.data.has_rack_ratio)
-    throw InputError(car.path + ": --steer: needs [vehicle] rack_ratio (mm of rack per "
+    throw InputError(car.path +
+                     ": --steer: needs [vehicle] rack_ratio (mm of rack per "
                      "steering-wheel turn); or give --rack in mm");
   std::vector<Axis> axes;
   if (q.heave) axes.push_back({&q.heave, &VehicleInputs::heave_mm, 1.0});

@@ -6,7 +6,8 @@
 namespace kingpin::host {
 
 template CornerGround corner_ground(const CornerModel&, const GroundFrame&);
-template Vec3<double> ground_contact_point(const Linkage<double>&, const Pose<double>&, const Vec3<double>&);
+template Vec3<double> ground_contact_point(const Linkage<double>&, const Pose<double>&,
+                                           const Vec3<double>&);
 template double ground_height(const CornerModel&, const Vec3<double>&, const Vec3<double>&);
 template bool ground_height_rate(const Linkage<double>&, const Pose<double>&, const double&,
                                  const Vec3<double>&, double&);

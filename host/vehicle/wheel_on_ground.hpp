@@ -51,7 +51,8 @@ T ground_height(const CornerModelTpl<T>& m, const Vec3<T>& contact_point, const 
 // height moves as the wheel's lowest point does). False where the linkage
 // locks.
 template <typename T>
-bool ground_height_rate(const Linkage<T>& k, const Pose<T>& p, const T& rack, const Vec3<T>& up, T& rate);
+bool ground_height_rate(const Linkage<T>& k, const Pose<T>& p, const T& rack, const Vec3<T>& up,
+                        T& rate);
 
 // The corner's characteristics at pose p on the ground `g`.
 template <typename T>

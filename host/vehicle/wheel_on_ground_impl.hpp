@@ -16,20 +16,24 @@ CornerGroundTpl<T> corner_ground(const CornerModelTpl<T>& m, const GroundFrameTp
 
 template <typename T>
 Vec3<T> ground_contact_point(const Linkage<T>& k, const Pose<T>& p, const Vec3<T>& up) {
-  return contact_point_along(wheel_centre_of(k, p), spin_axis_of(k, p), k.geometry.wheel_radius, up);
+  return contact_point_along(wheel_centre_of(k, p), spin_axis_of(k, p), k.geometry.wheel_radius,
+                             up);
 }
 
 template <typename T>
 T ground_height(const CornerModelTpl<T>& m, const Vec3<T>& cp, const Vec3<T>& n) {
-  return n.x * (cp.z + m.forward) + n.y * (m.side * (cp.x + m.lateral)) + n.z * (cp.y - m.ground_offset);
+  return n.x * (cp.z + m.forward) + n.y * (m.side * (cp.x + m.lateral)) +
+         n.z * (cp.y - m.ground_offset);
 }
 
 template <typename T>
-bool ground_height_rate(const Linkage<T>& k, const Pose<T>& p, const T& rack, const Vec3<T>& up, T& rate) {
+bool ground_height_rate(const Linkage<T>& k, const Pose<T>& p, const T& rack, const Vec3<T>& up,
+                        T& rate) {
   Vec3<T> d_wc{}, d_spin{};
   if (!wheel_rates(k, p, rack, d_wc, d_spin)) return false;
   const T c = dot(up, spin_axis_of(k, p));
-  rate = dot(up, d_wc) + k.geometry.wheel_radius * c * dot(up, d_spin) / Math<T>::sqrt(T(1) - c * c);
+  rate =
+      dot(up, d_wc) + k.geometry.wheel_radius * c * dot(up, d_spin) / Math<T>::sqrt(T(1) - c * c);
   return true;
 }
 

@@ -11,8 +11,8 @@
 namespace kingpin::host::view {
 
 struct Curve {
-  std::string data;       // the data file
-  int x_column = 1;       // columns count from 1
+  std::string data;  // the data file
+  int x_column = 1;  // columns count from 1
   int y_column = 2;
   bool negate_y = false;  // draw -y (a right wheel's steer, left turn +)
   std::string legend;     // empty: no entry in the key

@@ -46,17 +46,20 @@ void run_gnuplot(const std::string& script, const std::string& output) {
     throw std::runtime_error("cannot draw " + output +
                              ": gnuplot is not installed (apt-get install gnuplot-nox)");
   if (spawned != 0)
-    throw std::runtime_error("cannot draw " + output + ": cannot start gnuplot: " +
-                             std::strerror(spawned));
+    throw std::runtime_error("cannot draw " + output +
+                             ": cannot start gnuplot: " + std::strerror(spawned));
   if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error("gnuplot failed to draw " + output + " (its message is above)");
 }
 
 const char* legend_command(Legend legend) {
   switch (legend) {
-    case Legend::none: return "set key off";
-    case Legend::top_left: return "set key top left";
-    case Legend::outside_right: return "set key outside right";
+    case Legend::none:
+      return "set key off";
+    case Legend::top_left:
+      return "set key top left";
+    case Legend::outside_right:
+      return "set key outside right";
   }
   return "set key off";
 }
@@ -65,11 +68,15 @@ void write_curve(std::ostream& gp, const Figure& f, const Curve& c) {
   gp << gnuplot_string(c.data);
   if (f.header_lines > 0) gp << " skip " << f.header_lines;
   gp << " using " << c.x_column << ":";
-  if (c.negate_y) gp << "(-$" << c.y_column << ")";
-  else gp << c.y_column;
+  if (c.negate_y)
+    gp << "(-$" << c.y_column << ")";
+  else
+    gp << c.y_column;
   gp << (f.marks == Marks::points ? " with points pt 7 ps 0.3" : " with lines lw 2");
-  if (c.legend.empty()) gp << " notitle";
-  else gp << " title " << gnuplot_string(c.legend);
+  if (c.legend.empty())
+    gp << " notitle";
+  else
+    gp << " title " << gnuplot_string(c.legend);
 }
 
 }  // namespace
@@ -86,7 +93,8 @@ std::string gnuplot_string(std::string_view s) {
       continue;
     }
     const char octal[] = {'\\', static_cast<char>('0' + (c >> 6)),
-                          static_cast<char>('0' + ((c >> 3) & 7)), static_cast<char>('0' + (c & 7))};
+                          static_cast<char>('0' + ((c >> 3) & 7)),
+                          static_cast<char>('0' + (c & 7))};
     out.append(octal, sizeof octal);
   }
   return out + "\"";

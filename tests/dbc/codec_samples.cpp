@@ -64,7 +64,9 @@ void print_frame(const can::CanFrame& f, const std::string& values) {
   printf(" %s\n", values.c_str());
 }
 
-std::string kv(const char* name, const std::string& value) { return std::string(name) + "=" + value; }
+std::string kv(const char* name, const std::string& value) {
+  return std::string(name) + "=" + value;
+}
 std::string kv(const char* name, unsigned value) { return kv(name, std::to_string(value)); }
 
 struct Triple {
@@ -79,18 +81,18 @@ const Triple kAlignmentValues[] = {
     {"1.234", "-0.5", "4.5"},
     {"-1.234", "0.5", "-4.5"},
     {"-0.75", "0.124", "6.25"},
-    {"32.767", "65.534", "32.767"},        // the maxima
-    {"-32.768", "-65.536", "-32.768"},     // the minima
-    {"0.0014", "0.0009", "-0.0014"},       // just below half a step: rounds towards zero
-    {"0.0016", "0.0011", "-0.0016"},       // just above: rounds away from zero
-    {"-0.0004", "-0.0009", "0.0004"},      // rounds to zero from either side
+    {"32.767", "65.534", "32.767"},     // the maxima
+    {"-32.768", "-65.536", "-32.768"},  // the minima
+    {"0.0014", "0.0009", "-0.0014"},    // just below half a step: rounds towards zero
+    {"0.0016", "0.0011", "-0.0016"},    // just above: rounds away from zero
+    {"-0.0004", "-0.0009", "0.0004"},   // rounds to zero from either side
     {"-0.0006", "-0.0011", "0.0006"},
     {"1.2344", "1.2349", "-1.2345001"},
-    {"32.7674", "65.5349", "-32.7684"},    // round to the edge, no saturation
-    {"32.7676", "65.5351", "-32.7686"},    // round past the edge: saturate
-    {"40", "70", "-40"},                   // beyond the range: saturate
+    {"32.7674", "65.5349", "-32.7684"},  // round to the edge, no saturation
+    {"32.7676", "65.5351", "-32.7686"},  // round past the edge: saturate
+    {"40", "70", "-40"},                 // beyond the range: saturate
     {"-100", "-1000", "1000"},
-    {"1000000", "-1000000", "123456"},     // far beyond
+    {"1000000", "-1000000", "123456"},  // far beyond
 };
 
 // KPI (0.001 deg), Scrub (0.01 mm), Trail (0.01 mm).
@@ -98,12 +100,12 @@ const Triple kSteeringValues[] = {
     {"0", "0", "0"},
     {"12.345", "-23.456", "45.678"},
     {"-12.345", "23.456", "-45.678"},
-    {"32.767", "327.67", "-327.68"},       // edges
+    {"32.767", "327.67", "-327.68"},  // edges
     {"-32.768", "-327.68", "327.67"},
-    {"0.0004", "0.0049", "-0.0051"},       // rounding
+    {"0.0004", "0.0049", "-0.0051"},  // rounding
     {"-0.0006", "-0.0049", "0.0051"},
-    {"32.7676", "327.676", "-327.686"},    // rounds past the edge: saturate
-    {"50", "400", "-400"},                 // beyond: saturate
+    {"32.7676", "327.676", "-327.686"},  // rounds past the edge: saturate
+    {"50", "400", "-400"},               // beyond: saturate
     {"-50", "-400", "400"},
 };
 
@@ -111,8 +113,8 @@ const Triple kSteeringValues[] = {
 // sensor encoder. The low edge is -327.67: raw -32768 is NotAvailable,
 // sent on purpose below, so no sample saturates downwards.
 const char* const kSensorValues[] = {
-    "0",      "12.34",   "-12.34", "327.67", "-327.67", "0.004", "0.006", "-0.004",
-    "-0.006", "100.005", "-99.995", "327.674", "327.676", "400",  "1000000", "NotAvailable",
+    "0",      "12.34",   "-12.34",  "327.67",  "-327.67", "0.004", "0.006",   "-0.004",
+    "-0.006", "100.005", "-99.995", "327.674", "327.676", "400",   "1000000", "NotAvailable",
 };
 const unsigned kStatuses[] = {0, 1, 17, 254, 255};
 
@@ -135,9 +137,9 @@ void alignment_frames() {
       const can::CanFrame f =
           can::encode_alignment(static_cast<can::Corner>(corner), m, static_cast<uint8_t>(counter));
       print_frame(f, kv("Camber", v.a) + " " + kv("Toe", v.b) + " " + kv("Caster", v.c) + " " +
-                         kv("Valid", flags & 1u) + " " + kv("SensorFault", (flags >> 1) & 1u) + " " +
-                         kv("Clamped", (flags >> 2) & 1u) + " " + kv("RackStale", (flags >> 3) & 1u) +
-                         " " + kv("Counter", counter));
+                         kv("Valid", flags & 1u) + " " + kv("SensorFault", (flags >> 1) & 1u) +
+                         " " + kv("Clamped", (flags >> 2) & 1u) + " " +
+                         kv("RackStale", (flags >> 3) & 1u) + " " + kv("Counter", counter));
     }
   }
 }
@@ -153,8 +155,8 @@ void steering_frames() {
       m.trail_mm = parse_fixed(v.c);
       m.valid = (i % 2) == 0;
       const unsigned counter = 15 - i + corner;
-      const can::CanFrame f =
-          can::encode_steering_axis(static_cast<can::Corner>(corner), m, static_cast<uint8_t>(counter));
+      const can::CanFrame f = can::encode_steering_axis(static_cast<can::Corner>(corner), m,
+                                                        static_cast<uint8_t>(counter));
       print_frame(f, kv("KPI", v.a) + " " + kv("Scrub", v.b) + " " + kv("Trail", v.c) + " " +
                          kv("Valid", m.valid ? 1u : 0u) + " " + kv("Counter", counter));
     }
@@ -173,10 +175,10 @@ void road_frames() {
       m.valid = (i & 1u) != 0;
       m.clamped = (i & 2u) != 0;
       const unsigned counter = i * 5 + corner;
-      const can::CanFrame f =
-          can::encode_road_camber(static_cast<can::Corner>(corner), m, static_cast<uint8_t>(counter));
-      print_frame(f, kv("RoadCamber", v.a) + " " + kv("Valid", i & 1u) + " " + kv("Clamped", (i >> 1) & 1u) +
-                         " " + kv("Counter", counter));
+      const can::CanFrame f = can::encode_road_camber(static_cast<can::Corner>(corner), m,
+                                                      static_cast<uint8_t>(counter));
+      print_frame(f, kv("RoadCamber", v.a) + " " + kv("Valid", i & 1u) + " " +
+                         kv("Clamped", (i >> 1) & 1u) + " " + kv("Counter", counter));
     }
   }
   for (unsigned i = 0; i < n; ++i) {
@@ -190,7 +192,8 @@ void road_frames() {
     m.clamped = (i & 2u) != 0;
     const can::CanFrame f = can::encode_body_attitude(m, static_cast<uint8_t>(i));
     print_frame(f, kv("Roll", v.a) + " " + kv("Pitch", v.c) + " " + kv("Warp", w.a) + " " +
-                       kv("Valid", i & 1u) + " " + kv("Clamped", (i >> 1) & 1u) + " " + kv("Counter", i));
+                       kv("Valid", i & 1u) + " " + kv("Clamped", (i >> 1) & 1u) + " " +
+                       kv("Counter", i));
   }
 }
 
@@ -233,7 +236,8 @@ void module_config_frames() {
     bool damper[can::kCorners];
   };
   const Sample samples[] = {
-      {{CornerConfig::ok, CornerConfig::over_budget, CornerConfig::refused, CornerConfig::not_configured},
+      {{CornerConfig::ok, CornerConfig::over_budget, CornerConfig::refused,
+        CornerConfig::not_configured},
        {12, 183, 255, 0},
        {false, true, false, true}},
       {{CornerConfig::over_budget, CornerConfig::ok, CornerConfig::ok, CornerConfig::refused},
@@ -253,7 +257,9 @@ void module_config_frames() {
       m.damper[c] = s.damper[c];
       const std::string n = names[c];
       text += kv(("Config" + n).c_str(), static_cast<unsigned>(s.corner[c])) + " ";
-      text += (s.budget[c] == 255 ? "BudgetUse" + n + "=NotAvailable" : kv(("BudgetUse" + n).c_str(), s.budget[c])) + " ";
+      text += (s.budget[c] == 255 ? "BudgetUse" + n + "=NotAvailable"
+                                  : kv(("BudgetUse" + n).c_str(), s.budget[c])) +
+              " ";
       text += kv(("Damper" + n).c_str(), s.damper[c] ? 1u : 0u) + " ";
     }
     const can::CanFrame f = can::encode_module_config(m, static_cast<uint8_t>(counter));
@@ -262,17 +268,21 @@ void module_config_frames() {
   }
 }
 
-void sensor_frames(uint32_t id, const char* signal_name, const can::SignalSpec& spec, unsigned salt) {
+void sensor_frames(uint32_t id, const char* signal_name, const can::SignalSpec& spec,
+                   unsigned salt) {
   const unsigned n = static_cast<unsigned>(sizeof kSensorValues / sizeof kSensorValues[0]);
   const unsigned statuses = static_cast<unsigned>(sizeof kStatuses / sizeof kStatuses[0]);
   for (unsigned i = 0; i < n; ++i) {
     const std::string value = kSensorValues[(i + salt) % n];
-    const int32_t raw = value == "NotAvailable" ? can::kNotAvailable : can::to_raw(parse_fixed(value), spec);
-    const unsigned status = value == "NotAvailable" ? can::kStatusNotAvailable : kStatuses[(i + salt) % statuses];
+    const int32_t raw =
+        value == "NotAvailable" ? can::kNotAvailable : can::to_raw(parse_fixed(value), spec);
+    const unsigned status =
+        value == "NotAvailable" ? can::kStatusNotAvailable : kStatuses[(i + salt) % statuses];
     const unsigned counter = i + salt;
     const can::CanFrame f =
         can::encode_sensor(id, raw, static_cast<uint8_t>(status), static_cast<uint8_t>(counter));
-    print_frame(f, kv(signal_name, value) + " " + kv("SensorStatus", status) + " " + kv("Counter", counter));
+    print_frame(f, kv(signal_name, value) + " " + kv("SensorStatus", status) + " " +
+                       kv("Counter", counter));
   }
 }
 

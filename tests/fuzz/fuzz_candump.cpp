@@ -16,7 +16,8 @@
 namespace {
 
 const kingpin::host::DbcFile& project_dbc() {
-  static const kingpin::host::DbcFile dbc = kingpin::host::load_dbc(KINGPIN_SOURCE_DIR "/dbc/kingpin.dbc");
+  static const kingpin::host::DbcFile dbc =
+      kingpin::host::load_dbc(KINGPIN_SOURCE_DIR "/dbc/kingpin.dbc");
   return dbc;
 }
 

@@ -32,14 +32,14 @@
 #include <cstdlib>
 #include <memory>
 
+#include "calibration/car_tables.hpp"
+#include "calibration/module_setup.hpp"
+#include "calibration/module_vehicle.hpp"
 #include "can/e2e.hpp"
 #include "can/messages.hpp"
 #include "common/input_error.hpp"
-#include "calibration/module_setup.hpp"
 #include "module/module.hpp"
 #include "vehicle/car_file.hpp"
-#include "calibration/car_tables.hpp"
-#include "calibration/module_vehicle.hpp"
 
 namespace {
 

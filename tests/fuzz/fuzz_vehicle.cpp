@@ -79,7 +79,8 @@ void check_axle(const Car& car, Axle axle) {
     require(g.has_track && g.track == a.track);
     require(kingpin::host::length_in_range(g.wheel_radius));
     // The corner frame's origin is the design contact patch, rounded.
-    const kingpin::Vec3<double> cp = kingpin::contact_point(g.points.at(kingpin::PointId::wheel_centre), g.spin_axis, g.wheel_radius);
+    const kingpin::Vec3<double> cp = kingpin::contact_point(
+        g.points.at(kingpin::PointId::wheel_centre), g.spin_axis, g.wheel_radius);
     require(finite(cp));
     require(std::fabs(cp.x) <= 0.0005 + 1e-6 && std::fabs(cp.z) <= 0.0005 + 1e-6);
     require(std::fabs(cp.y - m.ground_offset) <= 1e-6);

@@ -18,11 +18,15 @@ V add(const V& a, const V& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 V sub(const V& a, const V& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 V mul(double k, const V& a) { return {k * a.x, k * a.y, k * a.z}; }
 double dotp(const V& a, const V& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V crossp(const V& a, const V& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+V crossp(const V& a, const V& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
 V unit(const V& a) { return mul(1.0 / std::sqrt(dotp(a, a)), a); }
 
 // Corner frame -> body: x = Z + forward, y = side (X + lateral), z = Y.
-V body_point(const Wheel& w, const V& c) { return {c.z + w.forward, w.side * (c.x + w.lateral), c.y}; }
+V body_point(const Wheel& w, const V& c) {
+  return {c.z + w.forward, w.side * (c.x + w.lateral), c.y};
+}
 V body_dir(const Wheel& w, const V& c) { return {c.z, w.side * c.x, c.y}; }
 V corner_dir(const Wheel& w, const V& b) { return {w.side * b.y, b.z, b.x}; }
 

@@ -20,21 +20,21 @@ using Point = kingpin::Vec3<double>;
 // A wheel as the car places it (data only).
 struct Wheel {
   kingpin::CornerGeometry<double> geometry;  // its corner, corner frame
-  double side;           // +1 left, -1 right
-  double lateral;        // |body y| of the corner origin
-  double forward;        // body x of the corner origin
+  double side;                               // +1 left, -1 right
+  double lateral;                            // |body y| of the corner origin
+  double forward;                            // body x of the corner origin
   double ground_offset;  // design contact patch height above the ground, counted as on it
 };
 
 // One wheel at a solved pose, on a ground of body normal n.
 struct OnGround {
-  double travel;          // the corner's
-  Point contact_patch;    // the wheel's lowest point along n, corner frame
-  double height;          // n . (patch in the body, its offset taken off)
-  double scrub;           // in the ground: along the ground's outboard axis (n x f, signed by side)
-  double trail;           // along f, the body's x laid on the ground
-  double scrub_heading;   // along the wheel's outboard direction in the ground
-  double trail_heading;   // along the wheel's heading in the ground
+  double travel;         // the corner's
+  Point contact_patch;   // the wheel's lowest point along n, corner frame
+  double height;         // n . (patch in the body, its offset taken off)
+  double scrub;          // in the ground: along the ground's outboard axis (n x f, signed by side)
+  double trail;          // along f, the body's x laid on the ground
+  double scrub_heading;  // along the wheel's outboard direction in the ground
+  double trail_heading;  // along the wheel's heading in the ground
   double camber_ground_deg;
 };
 

@@ -32,8 +32,7 @@ V rotate(const V& p, const V& at, const V& e, double theta) {
   const V r = sub(p, at);
   const double c = std::cos(theta);
   const double s = std::sin(theta);
-  const V turned = add(add(scale(c, r), scale(s, crossp(e, r))),
-                       scale(dotp(e, r) * (1.0 - c), e));
+  const V turned = add(add(scale(c, r), scale(s, crossp(e, r))), scale(dotp(e, r) * (1.0 - c), e));
   return add(at, turned);
 }
 
@@ -58,8 +57,8 @@ Circle circle_of(const V& front, const V& rear, const V& joint) {
 }
 
 V on_circle(const Circle& c, double phi) {
-  return add(c.centre, scale(c.radius, add(scale(std::cos(phi), c.e1),
-                                          scale(std::sin(phi), c.e2))));
+  return add(c.centre,
+             scale(c.radius, add(scale(std::cos(phi), c.e1), scale(std::sin(phi), c.e2))));
 }
 
 // Roots of |on_circle(phi) - q| = L: A cos phi + B sin phi = C.
@@ -81,8 +80,8 @@ double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
 
 // Point at distances r1, r2, r3 from p1, p2, p3 on the side `side` of the
 // plane (p1, p2, p3), measured by the triple product (x-p1).((p2-p1)x(p3-p1)).
-bool trilaterate(const V& p1, const V& p2, const V& p3, double r1, double r2,
-                 double r3, double side, V& out) {
+bool trilaterate(const V& p1, const V& p2, const V& p3, double r1, double r2, double r3,
+                 double side, V& out) {
   const double d = dist(p2, p1);
   const V ex = scale(1.0 / d, sub(p2, p1));
   const double i = dotp(ex, sub(p3, p1));
@@ -136,7 +135,8 @@ ExactOracle::ExactOracle(const kingpin::CornerGeometry<double>& g) : g_(g) {
   tie_rod_len_ = dist(tro, tri);
   // The UBJ root that is the design (phi = 0) at theta = 0.
   ubj_branch_ = 1.0;
-  const Circle upper = circle_of(of(h.at(kingpin::PointId::upper_front)), of(h.at(kingpin::PointId::upper_rear)), ubj);
+  const Circle upper = circle_of(of(h.at(kingpin::PointId::upper_front)),
+                                 of(h.at(kingpin::PointId::upper_rear)), ubj);
   double phi[2] = {0.0, 0.0};
   if (circle_roots(upper, lbj, upright_len_, phi))
     ubj_branch_ = std::fabs(wrap(phi[0])) <= std::fabs(wrap(phi[1])) ? 1.0 : -1.0;
@@ -153,18 +153,20 @@ ExactOracle::ExactOracle(const kingpin::CornerGeometry<double>& g) : g_(g) {
 
 bool ExactOracle::pose_at_angle(double theta_rad, double rack, Pose& out) const {
   const kingpin::Hardpoints<double>& h = g_.points;
-  const Circle lower = circle_of(of(h.at(kingpin::PointId::lower_front)), of(h.at(kingpin::PointId::lower_rear)),
-                                 of(h.at(kingpin::PointId::lower_ball_joint)));
+  const Circle lower =
+      circle_of(of(h.at(kingpin::PointId::lower_front)), of(h.at(kingpin::PointId::lower_rear)),
+                of(h.at(kingpin::PointId::lower_ball_joint)));
   const V lbj = on_circle(lower, theta_rad);
-  const Circle upper = circle_of(of(h.at(kingpin::PointId::upper_front)), of(h.at(kingpin::PointId::upper_rear)),
-                                 of(h.at(kingpin::PointId::upper_ball_joint)));
+  const Circle upper =
+      circle_of(of(h.at(kingpin::PointId::upper_front)), of(h.at(kingpin::PointId::upper_rear)),
+                of(h.at(kingpin::PointId::upper_ball_joint)));
   double phi[2] = {0.0, 0.0};
   if (!circle_roots(upper, lbj, upright_len_, phi)) return false;
   const double phi_rad = wrap(ubj_branch_ > 0.0 ? phi[0] : phi[1]);
   const V ubj = on_circle(upper, phi_rad);
   V tro{};
-  if (!trilaterate(ubj, lbj, rack_inner(g_, rack), tro_to_ubj_, tro_to_lbj_,
-                   tie_rod_len_, tro_side_, tro))
+  if (!trilaterate(ubj, lbj, rack_inner(g_, rack), tro_to_ubj_, tro_to_lbj_, tie_rod_len_,
+                   tro_side_, tro))
     return false;
   const Frame f = frame_of(ubj, lbj, tro);
   const V wc = add(lbj, from_frame(f, wc_in_frame_));
@@ -249,7 +251,10 @@ Solution ExactOracle::solve(double travel, double rack) const {
       const Sample m = sample(mid);
       if (!m.ok) break;
       if (m.f == 0.0) return finish(mid);
-      if (opposite(a.f, m.f)) b = m; else a = m;
+      if (opposite(a.f, m.f))
+        b = m;
+      else
+        a = m;
     }
     return finish(std::fabs(a.f) <= std::fabs(b.f) ? a.theta : b.theta);
   };
@@ -278,7 +283,10 @@ Solution ExactOracle::solve(double travel, double rack) const {
         const double mid = 0.5 * (good.theta + bad);
         if (mid == good.theta || mid == bad) break;
         const Sample m = sample(mid);
-        if (m.ok) good = m; else bad = mid;
+        if (m.ok)
+          good = m;
+        else
+          bad = mid;
       }
       if (opposite(s0.f, good.f)) return bisect(prev, good);
       return sol;
@@ -294,7 +302,10 @@ Solution ExactOracle::solve(double travel, double rack) const {
       for (int n = 0; n < 200 && std::fabs(b - a) > 1e-15; ++n) {
         const double c = b - r * (b - a);
         const double d = a + r * (b - a);
-        if (sign * sample(c).f > sign * sample(d).f) b = d; else a = c;
+        if (sign * sample(c).f > sign * sample(d).f)
+          b = d;
+        else
+          a = c;
       }
       const Sample peak = sample(0.5 * (a + b));
       if (peak.ok && opposite(s0.f, peak.f)) return bisect(prev2, peak);

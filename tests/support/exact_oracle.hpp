@@ -67,10 +67,10 @@ class ExactOracle {
 
  private:
   kingpin::CornerGeometry<double> g_;
-  double ubj_branch_;     // +1/-1: which root of the UBJ circle equation
-  double tro_side_;       // +1/-1: side of the UBJ-LBJ-TRI plane for TRO
-  double upright_len_;    // |UBJ - LBJ|
-  double tro_to_ubj_;     // sphere radii for the trilateration
+  double ubj_branch_;   // +1/-1: which root of the UBJ circle equation
+  double tro_side_;     // +1/-1: side of the UBJ-LBJ-TRI plane for TRO
+  double upright_len_;  // |UBJ - LBJ|
+  double tro_to_ubj_;   // sphere radii for the trilateration
   double tro_to_lbj_;
   double tie_rod_len_;
   double wc_in_frame_[3];    // WC - LBJ in the design upright frame

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "common/fixed_convert.hpp"
-#include "model/geometry_file.hpp"
 #include "kinematics/characteristics.hpp"
 #include "kinematics/solver.hpp"
+#include "model/geometry_file.hpp"
 #include "module/configure.hpp"
 #include "support/fixed_helpers.hpp"
 
@@ -72,7 +72,8 @@ struct CrcTable {
   CrcTable() {
     for (unsigned i = 0; i < 256; ++i) {
       unsigned r = i;
-      for (int b = 0; b < 8; ++b) r = (r & 0x80u) != 0 ? ((r << 1) ^ 0x1Du) & 0xFFu : (r << 1) & 0xFFu;
+      for (int b = 0; b < 8; ++b)
+        r = (r & 0x80u) != 0 ? ((r << 1) ^ 0x1Du) & 0xFFu : (r << 1) & 0xFFu;
       t[i] = static_cast<uint8_t>(r);
     }
   }
@@ -162,7 +163,8 @@ bool build(const kingpin::host::LoadedCorner& g, bool steered, kingpin::tables::
     d.rack_max = to_fixed(g.design.table_rack->max);
   }
   d.steered = steered;
-  const kingpin::module::ConfigureResult r = kingpin::module::configure(to_fixed(g.design.geometry), d, out);
+  const kingpin::module::ConfigureResult r =
+      kingpin::module::configure(to_fixed(g.design.geometry), d, out);
   return r.status == kingpin::module::ConfigureStatus::ok;
 }
 
@@ -175,11 +177,13 @@ bool g_ok = false;
 const FsSetup& fs_setup() {
   if (!g_built) {
     g_built = true;
-    const kingpin::host::LoadedCorner front = kingpin::host::load_geometry(fixed_helpers::example_path("fs_front.toml"));
-    const kingpin::host::LoadedCorner rear = kingpin::host::load_geometry(fixed_helpers::example_path("fs_rear.toml"));
-    g_ok = front.design.table_travel.has_value() && front.design.table_rack.has_value() && front.design.steered &&
-           rear.design.table_travel.has_value() && !rear.design.steered && build(front, true, g_setup.front) &&
-           build(rear, false, g_setup.rear);
+    const kingpin::host::LoadedCorner front =
+        kingpin::host::load_geometry(fixed_helpers::example_path("fs_front.toml"));
+    const kingpin::host::LoadedCorner rear =
+        kingpin::host::load_geometry(fixed_helpers::example_path("fs_rear.toml"));
+    g_ok = front.design.table_travel.has_value() && front.design.table_rack.has_value() &&
+           front.design.steered && rear.design.table_travel.has_value() && !rear.design.steered &&
+           build(front, true, g_setup.front) && build(rear, false, g_setup.rear);
     g_setup.front_linkage = kingpin::host::build_linkage(front);
     g_setup.rear_linkage = kingpin::host::build_linkage(rear);
     g_setup.travel_min = front.design.table_travel->min;
@@ -188,7 +192,8 @@ const FsSetup& fs_setup() {
     g_setup.rack_max = front.design.table_rack->max;
     g_setup.rear_travel_min = rear.design.table_travel->min;
     g_setup.rear_travel_max = rear.design.table_travel->max;
-    g_setup.geometry_id = kingpin::module::tables_id(g_setup.rear, kingpin::module::tables_id(g_setup.front));
+    g_setup.geometry_id =
+        kingpin::module::tables_id(g_setup.rear, kingpin::module::tables_id(g_setup.front));
   }
   if (!g_ok) FAIL("fs_front.toml / fs_rear.toml did not configure");
   return g_setup;

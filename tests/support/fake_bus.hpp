@@ -17,8 +17,8 @@
 
 #include "can/can_frame.hpp"
 #include "can/messages.hpp"
-#include "kinematics/linkage.hpp"
 #include "common/math_double.hpp"
+#include "kinematics/linkage.hpp"
 #include "module/interfaces.hpp"
 #include "module/module.hpp"
 #include "tables/corner_tables.hpp"
@@ -92,8 +92,8 @@ StatusMsg decode_status(const CanFrame& f);
 // --- geometry ------------------------------------------------------------------
 
 struct FsSetup {
-  kingpin::tables::CornerTables front;  // examples/fs_front.toml, steered
-  kingpin::tables::CornerTables rear;   // examples/fs_rear.toml, steered = false
+  kingpin::tables::CornerTables front;     // examples/fs_front.toml, steered
+  kingpin::tables::CornerTables rear;      // examples/fs_rear.toml, steered = false
   kingpin::Linkage<double> front_linkage;  // the double engine's models
   kingpin::Linkage<double> rear_linkage;
   double travel_min, travel_max;  // front [tables] travel

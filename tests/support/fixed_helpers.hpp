@@ -50,9 +50,7 @@ class Rng {
   uint64_t state_;
 };
 
-inline Uint128 to_u128(kingpin::fixed::U128 v) {
-  return (static_cast<Uint128>(v.hi) << 64) | v.lo;
-}
+inline Uint128 to_u128(kingpin::fixed::U128 v) { return (static_cast<Uint128>(v.hi) << 64) | v.lo; }
 inline kingpin::fixed::U128 from_u128(Uint128 v) {
   return {static_cast<uint64_t>(v >> 64), static_cast<uint64_t>(v)};
 }

@@ -23,12 +23,10 @@ kingpin::Vec3<double> spin_axis(double camber_deg, double toe_deg) {
   return {std::cos(c) * std::cos(t), -std::sin(c), std::cos(c) * std::sin(t)};
 }
 
-kingpin::Vec3<double> wheel_centre_over_origin(const kingpin::Vec3<double>& s,
-                                               double radius) {
+kingpin::Vec3<double> wheel_centre_over_origin(const kingpin::Vec3<double>& s, double radius) {
   // d = (-Y + s_y s) / |...|, and |-Y + s_y s| = sqrt(1 - s_y^2).
   const double n = std::sqrt(1.0 - s.y * s.y);
-  return {-radius * s.y * s.x / n, -radius * (s.y * s.y - 1.0) / n,
-          -radius * s.y * s.z / n};
+  return {-radius * s.y * s.x / n, -radius * (s.y * s.y - 1.0) / n, -radius * s.y * s.z / n};
 }
 
 kingpin::CornerGeometry<double> fs_front() {
@@ -118,8 +116,7 @@ kingpin::CornerGeometry<double> locked() {
   return g;
 }
 
-Solved solve_from_design(const kingpin::Linkage<double>& k, double travel,
-                         double rack) {
+Solved solve_from_design(const kingpin::Linkage<double>& k, double travel, double rack) {
   Solved s{};
   s.pose = kingpin::design_pose(k);
   const kingpin::Target<double> to = {travel, rack};

@@ -16,8 +16,7 @@ kingpin::Vec3<double> spin_axis(double camber_deg, double toe_deg);
 
 // The wheel centre that puts the design contact point at the origin:
 // WC = -R d, d the steepest-down unit vector of the wheel plane.
-kingpin::Vec3<double> wheel_centre_over_origin(const kingpin::Vec3<double>& spin,
-                                               double radius);
+kingpin::Vec3<double> wheel_centre_over_origin(const kingpin::Vec3<double>& spin, double radius);
 
 // (a) The FS front corner: camber -1 deg, toe 0, track 1200, damper on the
 // lower arm.
@@ -41,8 +40,7 @@ struct Solved {
   kingpin::Pose<double> pose;
   kingpin::Characteristics<double> c;
 };
-Solved solve_from_design(const kingpin::Linkage<double>& k, double travel,
-                         double rack);
+Solved solve_from_design(const kingpin::Linkage<double>& k, double travel, double rack);
 
 double distance(const kingpin::Vec3<double>& a, const kingpin::Vec3<double>& b);
 

@@ -11,7 +11,9 @@ const char* const kVehicleData =
     "cg_height = 300.0\nfront_weight_share = 0.47\nfront_brake_share = 0.65\n"
     "front_drive_share = 0.0\n";
 
-kingpin::host::Car fs_car() { return kingpin::host::load_car(KINGPIN_SOURCE_DIR "/examples/fs_car.toml"); }
+kingpin::host::Car fs_car() {
+  return kingpin::host::load_car(KINGPIN_SOURCE_DIR "/examples/fs_car.toml");
+}
 
 vehicle_text::Axle fs_front_axle() {
   vehicle_text::Axle a;
@@ -34,7 +36,9 @@ vehicle_text::Axle rear_like_axle() {
   return a;
 }
 
-kingpin::host::Car parse(const std::string& text) { return kingpin::host::parse_car(text, "test.toml"); }
+kingpin::host::Car parse(const std::string& text) {
+  return kingpin::host::parse_car(text, "test.toml");
+}
 
 std::vector<kingpin::host::VehicleRecord> run(const kingpin::host::Car& car,
                                               const kingpin::host::VehicleRequest& q) {

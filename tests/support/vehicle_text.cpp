@@ -43,12 +43,12 @@ void write_side(std::string& out, const std::string& table, const Axle& a, doubl
   out += "tie_rod_inner = " + p(h.at(kingpin::PointId::tie_rod_inner)) + "\n";
   out += "tie_rod_outer = " + p(h.at(kingpin::PointId::tie_rod_outer)) + "\n";
   out += "wheel_centre = " + p(h.at(kingpin::PointId::wheel_centre)) + "\n";
-  out += "[" + table + ".wheel]\nstatic_camber = " + number(a.camber_deg) + "\nstatic_toe = " +
-         number(a.toe_deg) + "\nradius = " + number(g.wheel_radius) + "\n";
+  out += "[" + table + ".wheel]\nstatic_camber = " + number(a.camber_deg) +
+         "\nstatic_toe = " + number(a.toe_deg) + "\nradius = " + number(g.wheel_radius) + "\n";
   if (g.has_damper) {
-    out += "[" + table + ".damper]\nchassis = " + p(g.points.at(kingpin::PointId::damper_chassis)) + "\narm = \"" +
-           (g.damper_carrier == kingpin::Body::upper_arm ? "upper" : "lower") + "\"\narm_point = " +
-           p(g.points.at(kingpin::PointId::damper_arm_point)) + "\n";
+    out += "[" + table + ".damper]\nchassis = " + p(g.points.at(kingpin::PointId::damper_chassis)) +
+           "\narm = \"" + (g.damper_carrier == kingpin::Body::upper_arm ? "upper" : "lower") +
+           "\"\narm_point = " + p(g.points.at(kingpin::PointId::damper_arm_point)) + "\n";
   }
 }
 
@@ -83,7 +83,8 @@ std::string vehicle_toml(const Axle& front, const Axle* rear, const std::string&
       out += std::string("[") + names[i] + ".rack]\naxis = " +
              point(in_frame({r.z, r.x, r.y}, {frame.forward, frame.left, frame.up, 0.0})) + "\n";
     }
-    if (a->mirror_right_explicitly) write_side(out, std::string(names[i]) + ".right", *a, -1.0, frame);
+    if (a->mirror_right_explicitly)
+      write_side(out, std::string(names[i]) + ".right", *a, -1.0, frame);
   }
   return out;
 }

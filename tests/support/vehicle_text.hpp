@@ -15,7 +15,7 @@ struct Axle {
   kingpin::CornerGeometry<double> left;  // corner frame; has_rack: a [rack] table
   double camber_deg = 0.0;
   double toe_deg = 0.0;
-  double x = 0.0;           // body x of the contact patch
+  double x = 0.0;  // body x of the contact patch
   double half_track = 600.0;
   bool rack = false;
   bool mirror_right_explicitly = false;  // write [AXLE.right.*] as the mirrored values

@@ -9,13 +9,13 @@
 #include "board.hpp"
 #include "can/messages.hpp"
 #include "default_geometry.hpp"
-#include "lock25_geometry.hpp"
+#include "hal/static_memory_bus.hpp"
 #include "kinematics/characteristics.hpp"
 #include "kinematics/make_linkage.hpp"
 #include "kinematics/solver.hpp"
+#include "lock25_geometry.hpp"
 #include "module/configure.hpp"
 #include "module/module.hpp"
-#include "hal/static_memory_bus.hpp"
 #include "tables/build_tables.hpp"
 #include "tables/corner_tables.hpp"
 #include "text_line.hpp"
@@ -38,7 +38,7 @@ void report(const char* name, uint64_t value) {
 
 kingpin::tables::CornerTables g_tables;
 kingpin::tables::CornerTables g_damper_tables;  // the same corner, its damper as the travel sensor
-volatile int64_t g_sink;  // keeps the breakdown's results alive
+volatile int64_t g_sink;                        // keeps the breakdown's results alive
 
 struct NullSink final : kingpin::module::FrameSink {
   bool send(const kingpin::can::CanFrame&) override { return true; }
@@ -60,10 +60,10 @@ uint64_t calibration_instructions_per_tick() {
 // values), read through volatiles so nothing folds away.
 void breakdown(const kingpin::Linkage<F>& k) {
   static volatile int64_t in[16];
-  const int64_t vals[16] = {123456789,      -98765432,  5000000000LL,    -7696581394432LL,
-                            16777216,       2000000000, -3000000000LL,   11111111111LL,
-                            8388608,        -1,         77777777,        4444444444LL,
-                            -555555555,     999999999999LL, 3,           -16777216};
+  const int64_t vals[16] = {123456789,  -98765432,     5000000000LL,  -7696581394432LL, 16777216,
+                            2000000000, -3000000000LL, 11111111111LL, 8388608,          -1,
+                            77777777,   4444444444LL,  -555555555,    999999999999LL,   3,
+                            -16777216};
   for (int i = 0; i < 16; ++i) in[i] = vals[i];
   constexpr uint32_t kN = 1000;
   auto a = [](uint32_t i) { return F::from_raw(in[i & 15]); };
@@ -79,7 +79,8 @@ void breakdown(const kingpin::Linkage<F>& k) {
   for (uint32_t i = 0; i < kN; ++i) g_sink = (a(i) * b(i)).raw();
   per_call("per_call_mul", t0);
   t0 = board::ticks();
-  for (uint32_t i = 0; i < kN; ++i) g_sink = (F::from_raw(in[i & 15] >> 8) * F::from_raw(in[(i + 5) & 15] >> 8)).raw();
+  for (uint32_t i = 0; i < kN; ++i)
+    g_sink = (F::from_raw(in[i & 15] >> 8) * F::from_raw(in[(i + 5) & 15] >> 8)).raw();
   per_call("per_call_mul_below_256", t0);  // both magnitudes below 2^32 raw: one 32x32 product
   t0 = board::ticks();
   for (uint32_t i = 0; i < kN; ++i) g_sink = (a(i) - b(i)).raw();
@@ -97,7 +98,8 @@ void breakdown(const kingpin::Linkage<F>& k) {
   for (uint32_t i = 0; i < kN; ++i) g_sink = kingpin::fixed::atan2_deg(a(i), b(i)).raw();
   per_call("per_call_atan2", t0);
   t0 = board::ticks();
-  for (uint32_t i = 0; i < kN; ++i) g_sink = kingpin::fixed::asin_deg(F::from_raw(in[i & 15] >> 20)).raw();
+  for (uint32_t i = 0; i < kN; ++i)
+    g_sink = kingpin::fixed::asin_deg(F::from_raw(in[i & 15] >> 20)).raw();
   per_call("per_call_asin", t0);
 
   // The pieces of a node, at a pose solved at travel 20, rack 5, the next
@@ -169,14 +171,15 @@ int kingpin::board::image_main() {
   kingpin::tables::Domain damper_domain = default_corner::domain();
   damper_domain.input = kingpin::tables::TravelInput::damper;
   t0 = board::ticks();
-  const kingpin::module::ConfigureResult rd = kingpin::module::configure(g, damper_domain, g_damper_tables);
+  const kingpin::module::ConfigureResult rd =
+      kingpin::module::configure(g, damper_domain, g_damper_tables);
   report("table_build_damper_corner_instructions", instructions_since(t0));
   if (rd.status != kingpin::module::ConfigureStatus::ok) return 1;
   // The test set's hardest corner, into the damper corner's storage (its
   // tables are built again below).
   t0 = board::ticks();
-  const kingpin::module::ConfigureResult rl =
-      kingpin::module::configure(lock25_corner::geometry(), lock25_corner::domain(), g_damper_tables);
+  const kingpin::module::ConfigureResult rl = kingpin::module::configure(
+      lock25_corner::geometry(), lock25_corner::domain(), g_damper_tables);
   report("table_build_lock25_corner_instructions", instructions_since(t0));
   if (rl.status != kingpin::module::ConfigureStatus::ok) return 1;
   kingpin::module::configure(g, damper_domain, g_damper_tables);
@@ -284,9 +287,9 @@ int kingpin::board::image_main() {
     road.on_frame(kingpin::can::encode_sensor(kingpin::can::kRackPositionId,
                                               static_cast<int32_t>(i % 7) * 500 - 1500, 0, c));
     for (uint32_t k = 0; k < 4; ++k)
-      road.on_frame(kingpin::can::encode_sensor(kingpin::can::kRideHeightId + k,
-                                                static_cast<int32_t>((i * 37 + k * 911) % 9000) - 4500,
-                                                0, c));
+      road.on_frame(kingpin::can::encode_sensor(
+          kingpin::can::kRideHeightId + k, static_cast<int32_t>((i * 37 + k * 911) % 9000) - 4500,
+          0, c));
     t0 = board::ticks();
     road.tick();
     const uint64_t one = instructions_since(t0);

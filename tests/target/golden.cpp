@@ -28,7 +28,8 @@ struct Line : target_text::Line {
 kingpin::CornerGeometry<F> fs_front() { return default_corner::geometry(); }
 
 void math() {
-  const int64_t samples[] = {1, 7, 1000, 16777216, 123456789, -98765432, 5000000000LL, -7696581394432LL};
+  const int64_t samples[] = {1,         7,         1000,         16777216,
+                             123456789, -98765432, 5000000000LL, -7696581394432LL};
   for (int64_t a : samples) {
     for (int64_t b : samples) {
       const F x = F::from_raw(a), y = F::from_raw(b);
@@ -79,12 +80,13 @@ void tables_and_module() {
          << static_cast<int64_t>(kingpin::module::tables_id(g_tables));
   const int64_t points[][2] = {{0, 0}, {37, -13}, {-59, 19}, {60, 20}, {-75, 3}};
   for (const auto& pt : points) {
-    const kingpin::tables::Estimate e =
-        kingpin::tables::estimate(g_tables, F::from_raw(pt[0] * 8388608), F::from_raw(pt[1] * 8388608));
+    const kingpin::tables::Estimate e = kingpin::tables::estimate(
+        g_tables, F::from_raw(pt[0] * 8388608), F::from_raw(pt[1] * 8388608));
     Line l;
     l << "estimate " << pt[0] << " " << pt[1];
     for (const F v : e.value) l << " " << v;
-    l << " clamped " << static_cast<int64_t>(e.travel_clamped) << static_cast<int64_t>(e.rack_clamped);
+    l << " clamped " << static_cast<int64_t>(e.travel_clamped)
+      << static_cast<int64_t>(e.rack_clamped);
   }
   Bus bus;
   kingpin::module::Module m(bus, bus);
@@ -94,8 +96,8 @@ void tables_and_module() {
     bus.now_ = static_cast<uint64_t>(step) * 5000u;
     const uint8_t counter = static_cast<uint8_t>(step & 15);
     if (step % 2 == 0) {
-      m.on_frame(kingpin::can::encode_sensor(kingpin::can::kRackPositionId, (step * 37) % 4000 - 2000,
-                                             0, counter));
+      m.on_frame(kingpin::can::encode_sensor(kingpin::can::kRackPositionId,
+                                             (step * 37) % 4000 - 2000, 0, counter));
       m.on_frame(kingpin::can::encode_sensor(kingpin::can::kRideHeightId, (step * 53) % 9000 - 4500,
                                              0, counter));
     }

@@ -16,9 +16,7 @@ using bridge_rig::BridgeRig;
 using fake_bus::AlignmentMsg;
 using kingpin::can::Corner;
 
-TEST_GROUP(BridgeClock) {
-  BridgeRig rig;
-};
+TEST_GROUP(BridgeClock) { BridgeRig rig; };
 
 TEST(BridgeClock, ABridgeHeldUpAfterReadingDoesNotSeeItsSensorsGoSilent) {
   // Under load the scheduler may stop the bridge between its last read and

@@ -62,9 +62,7 @@ void resume_and_check_answers(BridgeRig& rig) {
 
 }  // namespace
 
-TEST_GROUP(BridgeLink) {
-  BridgeRig rig;
-};
+TEST_GROUP(BridgeLink) { BridgeRig rig; };
 
 TEST(BridgeLink, InterfaceDownIsReportedOnceSurvivedAndResumed) {
   rig.step();

@@ -19,7 +19,7 @@ namespace bridge_rig {
 using kingpin::can::Corner;
 using kingpin::hal::RxFrame;
 
-inline constexpr int kWaitMs = 10;          // what cmd_bridge passes to step()
+inline constexpr int kWaitMs = 10;           // what cmd_bridge passes to step()
 inline constexpr size_t kQueueBound = 4096;  // Bridge::kMaxQueue
 
 struct BridgeRig {
@@ -36,12 +36,13 @@ struct BridgeRig {
   uint64_t preempt_us = 0;
 
   BridgeRig()
-      : bridge(bus, clock,
-               [this] {
-                 clock.advance_us(preempt_us);
-                 return realtime;
-               },
-               [this](const std::string& s) { reports.push_back(s); }) {
+      : bridge(
+            bus, clock,
+            [this] {
+              clock.advance_us(preempt_us);
+              return realtime;
+            },
+            [this](const std::string& s) { reports.push_back(s); }) {
     const fake_bus::FsSetup& s = fake_bus::fs_setup();
     kingpin::module::Module& m = bridge.module();
     m.set_corner(Corner::fl, &s.front);
@@ -81,6 +82,8 @@ struct BridgeRig {
   }
 };
 
-inline bool contains(const std::string& s, const char* what) { return s.find(what) != std::string::npos; }
+inline bool contains(const std::string& s, const char* what) {
+  return s.find(what) != std::string::npos;
+}
 
 }  // namespace bridge_rig

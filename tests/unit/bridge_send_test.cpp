@@ -21,9 +21,7 @@ using kingpin::can::CanFrame;
 using kingpin::can::Corner;
 using kingpin::hal::BusStatus;
 
-TEST_GROUP(BridgeSend) {
-  BridgeRig rig;
-};
+TEST_GROUP(BridgeSend) { BridgeRig rig; };
 
 TEST(BridgeSend, EnobufsIsRetriedLaterAndCountedWhileReceiveGoesOn) {
   rig.step();  // the first tick: 10 Hz frames of the silent corners, ModuleStatus

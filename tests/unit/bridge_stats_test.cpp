@@ -39,34 +39,32 @@ bool matches(const std::string& s, const char* pattern) {
 
 }  // namespace
 
-TEST_GROUP(BridgeStats) {
-  BridgeRig rig;
-};
+TEST_GROUP(BridgeStats) { BridgeRig rig; };
 
 TEST(BridgeStats, EveryInputFrameLandsInExactlyOneBucket) {
   rig.step();
-  rig.bus.push(rig.sensor(fake_bus::kRack, 0));                       // used
-  rig.bus.push(rig.sensor(ride_height(Corner::fl), 100));             // used
+  rig.bus.push(rig.sensor(fake_bus::kRack, 0));            // used
+  rig.bus.push(rig.sensor(ride_height(Corner::fl), 100));  // used
   RxFrame crc = rig.sensor(ride_height(Corner::fl), 100);
   crc.frame.data[7] = static_cast<uint8_t>(crc.frame.data[7] ^ 0x5A);  // bad CRC
   rig.bus.push(crc);
   RxFrame dlc = rig.sensor(ride_height(Corner::fr), 100);
-  dlc.frame.dlc = 6;                                                   // wrong DLC
+  dlc.frame.dlc = 6;  // wrong DLC
   rig.bus.push(dlc);
   RxFrame first = rig.sensor(ride_height(Corner::rl), 100);
-  rig.bus.push(first);                                                 // used
-  rig.bus.push(first);                                                 // repeated counter
+  rig.bus.push(first);  // used
+  rig.bus.push(first);  // repeated counter
   rig.bus.push(rig.sensor(ride_height(Corner::rr), kingpin::can::kNotAvailable));  // n/a
-  RxFrame unknown = rig.sensor(0x7FF, 0);                              // unknown ID
+  RxFrame unknown = rig.sensor(0x7FF, 0);                                          // unknown ID
   rig.bus.push(unknown);
-  RxFrame error = {};                                                  // error frame
+  RxFrame error = {};  // error frame
   error.error = true;
   error.frame = {0x004, 8, {0, 0x04, 0, 0, 0, 0, 0, 0}};
   rig.bus.push(error);
-  RxFrame ext = rig.sensor(ride_height(Corner::rr), 100);              // extended
+  RxFrame ext = rig.sensor(ride_height(Corner::rr), 100);  // extended
   ext.extended = true;
   rig.bus.push(ext);
-  RxFrame rtr = rig.sensor(ride_height(Corner::rr), 100);              // remote
+  RxFrame rtr = rig.sensor(ride_height(Corner::rr), 100);  // remote
   rtr.remote = true;
   rig.bus.push(rtr);
   rig.step();

@@ -16,9 +16,7 @@ void check_result(Result expected, Result got) {
 
 }  // namespace
 
-TEST_GROUP(CanCounterCheck) {
-  CounterCheck c;
-};
+TEST_GROUP(CanCounterCheck) { CounterCheck c; };
 
 TEST(CanCounterCheck, FirstIsAcceptedWhateverTheValue) {
   for (uint8_t v = 0; v < 16; ++v) {
@@ -34,7 +32,8 @@ TEST(CanCounterCheck, NextAndWrap) {
   check_result(Result::next, c.check(0));  // 15 -> 0 wraps
   check_result(Result::next, c.check(1));
   // A long run: every +1 mod 16 is `next`.
-  for (int i = 0; i < 40; ++i) check_result(Result::next, c.check(static_cast<uint8_t>((2 + i) % 16)));
+  for (int i = 0; i < 40; ++i)
+    check_result(Result::next, c.check(static_cast<uint8_t>((2 + i) % 16)));
 }
 
 TEST(CanCounterCheck, RepeatedIsRejectedAndKeepsTheSequence) {
@@ -49,7 +48,7 @@ TEST(CanCounterCheck, JumpsCountTheLostFrames) {
   check_result(Result::first, c.check(0));
   check_result(Result::jumped, c.check(3));  // 1 and 2 missed
   LONGS_EQUAL(2, c.lost());
-  check_result(Result::next, c.check(4));  // the sequence continues from 3
+  check_result(Result::next, c.check(4));    // the sequence continues from 3
   check_result(Result::jumped, c.check(2));  // 4 -> 2 wraps: 5..15, 0, 1 missed (13)
   LONGS_EQUAL(13, c.lost());
   check_result(Result::jumped, c.check(4));  // +2: one lost

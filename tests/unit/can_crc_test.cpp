@@ -45,7 +45,8 @@ uint8_t bitwise_crc(const uint8_t* bytes, size_t n) {
   unsigned crc = 0xFFu;
   for (size_t i = 0; i < n; ++i) {
     crc ^= bytes[i];
-    for (int bit = 0; bit < 8; ++bit) crc = ((crc & 0x80u) != 0 ? (crc << 1) ^ 0x1Du : crc << 1) & 0xFFu;
+    for (int bit = 0; bit < 8; ++bit)
+      crc = ((crc & 0x80u) != 0 ? (crc << 1) ^ 0x1Du : crc << 1) & 0xFFu;
   }
   return static_cast<uint8_t>(crc ^ 0xFFu);
 }
@@ -142,9 +143,17 @@ TEST(CanCrc, NineByteInputsMatchBitwise) {
     for (uint8_t& x : b) x = static_cast<uint8_t>(rng.next());
     LONGS_EQUAL(bitwise_crc(b, 9), crc8_sae_j1850(b, 9));
     const uint32_t id = static_cast<uint32_t>(b[0]) | (static_cast<uint32_t>(b[1] & 0x07u) << 8);
-    const uint8_t data[8] = {b[2], b[3], b[4], b[5], b[6], b[7], b[8], static_cast<uint8_t>(rng.next())};
-    const uint8_t nine[9] = {static_cast<uint8_t>(id & 0xFFu), static_cast<uint8_t>(id >> 8),
-                             b[2], b[3], b[4], b[5], b[6], b[7], b[8]};
+    const uint8_t data[8] = {b[2], b[3], b[4], b[5],
+                             b[6], b[7], b[8], static_cast<uint8_t>(rng.next())};
+    const uint8_t nine[9] = {static_cast<uint8_t>(id & 0xFFu),
+                             static_cast<uint8_t>(id >> 8),
+                             b[2],
+                             b[3],
+                             b[4],
+                             b[5],
+                             b[6],
+                             b[7],
+                             b[8]};
     LONGS_EQUAL(bitwise_crc(nine, 9), kingpin::can::e2e_crc(id, data));
   }
 }
@@ -189,8 +198,7 @@ TEST(CanE2e, CoversIdAndBytes0To6NotByte7) {
     const uint8_t crc = kingpin::can::e2e_crc(id, data);
     LONGS_EQUAL(fake_bus::ref_e2e_crc(id, data), crc);
     // A different ID (any single bit of it) changes the CRC.
-    for (int bit = 0; bit < 11; ++bit)
-      CHECK(kingpin::can::e2e_crc(id ^ (1u << bit), data) != crc);
+    for (int bit = 0; bit < 11; ++bit) CHECK(kingpin::can::e2e_crc(id ^ (1u << bit), data) != crc);
     // So does any single payload bit of bytes 0..6 ...
     for (int bit = 0; bit < 56; ++bit) {
       uint8_t d2[8];

@@ -10,8 +10,8 @@
 
 #include "can/messages.hpp"
 #include "can/signal_codec.hpp"
-#include "fixed/fixed.hpp"
 #include "common/fixed_convert.hpp"
+#include "fixed/fixed.hpp"
 #include "support/fake_bus.hpp"
 #include "support/fixed_helpers.hpp"
 
@@ -49,19 +49,28 @@ struct SpecMessage {
 };
 
 const SpecMessage kSpec[] = {
-    {"RideHeight", 0x120, 4, 10,
+    {"RideHeight",
+     0x120,
+     4,
+     10,
      {{"Travel", 0, 16, true, 1, 100, true},
       {"SensorStatus", 16, 8, false, 1, 1},
       {"Counter", 48, 4, false, 1, 1},
       {"CRC", 56, 8, false, 1, 1}},
      4},
-    {"RackPosition", 0x130, 1, 10,
+    {"RackPosition",
+     0x130,
+     1,
+     10,
      {{"Rack", 0, 16, true, 1, 100, true},
       {"SensorStatus", 16, 8, false, 1, 1},
       {"Counter", 48, 4, false, 1, 1},
       {"CRC", 56, 8, false, 1, 1}},
      4},
-    {"Alignment", 0x220, 4, 0,
+    {"Alignment",
+     0x220,
+     4,
+     0,
      {{"Camber", 0, 16, true, 1, 1000},
       {"Toe", 16, 16, true, 2, 1000},
       {"Caster", 32, 16, true, 1, 1000},
@@ -72,7 +81,10 @@ const SpecMessage kSpec[] = {
       {"RackStale", 55, 1, false, 1, 1},
       {"CRC", 56, 8, false, 1, 1}},
      9},
-    {"SteeringAxis", 0x230, 4, 0,
+    {"SteeringAxis",
+     0x230,
+     4,
+     0,
      {{"KPI", 0, 16, true, 1, 1000},
       {"Scrub", 16, 16, true, 1, 100},
       {"Trail", 32, 16, true, 1, 100},
@@ -80,14 +92,20 @@ const SpecMessage kSpec[] = {
       {"Valid", 52, 1, false, 1, 1},
       {"CRC", 56, 8, false, 1, 1}},
      6},
-    {"RoadCamber", 0x240, 4, 10,
+    {"RoadCamber",
+     0x240,
+     4,
+     10,
      {{"RoadCamber", 0, 16, true, 1, 1000},
       {"Counter", 48, 4, false, 1, 1},
       {"Valid", 52, 1, false, 1, 1},
       {"Clamped", 54, 1, false, 1, 1},
       {"CRC", 56, 8, false, 1, 1}},
      5},
-    {"BodyAttitude", 0x250, 1, 10,
+    {"BodyAttitude",
+     0x250,
+     1,
+     10,
      {{"Roll", 0, 16, true, 1, 1000},
       {"Pitch", 16, 16, true, 1, 1000},
       {"Warp", 32, 16, true, 1, 1000},
@@ -96,7 +114,10 @@ const SpecMessage kSpec[] = {
       {"Clamped", 54, 1, false, 1, 1},
       {"CRC", 56, 8, false, 1, 1}},
      7},
-    {"ModuleStatus", 0x2F0, 1, 100,
+    {"ModuleStatus",
+     0x2F0,
+     1,
+     100,
      {{"CrcErrors", 0, 8, false, 1, 1},
       {"CounterErrors", 8, 8, false, 1, 1},
       {"Timeouts", 16, 8, false, 1, 1},
@@ -106,7 +127,10 @@ const SpecMessage kSpec[] = {
       {"State", 52, 4, false, 1, 1},
       {"CRC", 56, 8, false, 1, 1}},
      8},
-    {"ModuleConfig", 0x2F1, 1, 100,
+    {"ModuleConfig",
+     0x2F1,
+     1,
+     100,
      {{"ConfigFL", 0, 4, false, 1, 1},
       {"ConfigFR", 4, 4, false, 1, 1},
       {"ConfigRL", 8, 4, false, 1, 1},
@@ -204,16 +228,17 @@ void bitwise_put(uint8_t (&data)[8], int start, int length, uint32_t raw) {
     const int bit = start + i;
     if (bit >= 64) break;
     const uint8_t mask = static_cast<uint8_t>(1u << (bit % 8));
-    data[bit / 8] = static_cast<uint8_t>(((raw >> i) & 1u) != 0 ? data[bit / 8] | mask
-                                                                 : data[bit / 8] & ~mask);
+    data[bit / 8] =
+        static_cast<uint8_t>(((raw >> i) & 1u) != 0 ? data[bit / 8] | mask : data[bit / 8] & ~mask);
   }
 }
 
 // to_raw's contract computed exactly: round(v / factor), ties away from
 // zero, saturated to [lowest encodable, raw_max].
 int64_t exact_raw(int64_t v, const SignalSpec& s, int64_t lowest) {
-  fixed_helpers::Int128 q = round_div(static_cast<fixed_helpers::Int128>(v) * s.factor_den,
-                                      static_cast<fixed_helpers::Int128>(s.factor_num) * Fixed::kOne);
+  fixed_helpers::Int128 q =
+      round_div(static_cast<fixed_helpers::Int128>(v) * s.factor_den,
+                static_cast<fixed_helpers::Int128>(s.factor_num) * Fixed::kOne);
   if (q > raw_max(s)) q = raw_max(s);
   if (q < lowest) q = lowest;
   return static_cast<int64_t>(q);
@@ -222,8 +247,8 @@ int64_t exact_raw(int64_t v, const SignalSpec& s, int64_t lowest) {
 // Values of a signal at and around the tie between raw k and k + 1 (the Q24
 // values nearest (k + 1/2) x factor), for k near 0 and near both ends.
 void tie_values(const SignalSpec& s, int64_t k, int64_t (&out)[5]) {
-  const fixed_helpers::Int128 num = static_cast<fixed_helpers::Int128>(2 * k + 1) * s.factor_num *
-                                    (Fixed::kOne / 2);
+  const fixed_helpers::Int128 num =
+      static_cast<fixed_helpers::Int128>(2 * k + 1) * s.factor_num * (Fixed::kOne / 2);
   const fixed_helpers::Int128 t = num >= 0 ? num / s.factor_den : -((-num) / s.factor_den);
   for (int d = -2; d <= 2; ++d) out[d + 2] = static_cast<int64_t>(t) + d;
 }
@@ -329,16 +354,31 @@ TEST(CanSignalCodec, EverySignalRoundTripsAndLeavesOtherBits) {
       for (int n = 0; n < 300; ++n) {
         int64_t raw = 0;
         switch (n) {
-          case 0: raw = lo; break;
-          case 1: raw = hi; break;
-          case 2: raw = lo + 1 <= hi ? lo + 1 : lo; break;
-          case 3: raw = hi - 1 >= lo ? hi - 1 : hi; break;
-          case 4: raw = 0; break;
-          case 5: raw = s.is_signed ? -1 : 1 <= hi ? 1 : 0; break;
-          default: raw = lo + static_cast<int64_t>(rng.next() % span); break;
+          case 0:
+            raw = lo;
+            break;
+          case 1:
+            raw = hi;
+            break;
+          case 2:
+            raw = lo + 1 <= hi ? lo + 1 : lo;
+            break;
+          case 3:
+            raw = hi - 1 >= lo ? hi - 1 : hi;
+            break;
+          case 4:
+            raw = 0;
+            break;
+          case 5:
+            raw = s.is_signed ? -1 : 1 <= hi ? 1 : 0;
+            break;
+          default:
+            raw = lo + static_cast<int64_t>(rng.next() % span);
+            break;
         }
         uint8_t pattern[8];
-        for (uint8_t& b : pattern) b = static_cast<uint8_t>(n == 6 ? 0xFF : n == 7 ? 0x00 : rng.next());
+        for (uint8_t& b : pattern)
+          b = static_cast<uint8_t>(n == 6 ? 0xFF : n == 7 ? 0x00 : rng.next());
         uint8_t got[8], want[8];
         memcpy(got, pattern, 8);
         memcpy(want, pattern, 8);
@@ -438,7 +478,8 @@ TEST(CanSignalCodec, EveryStartAndLengthMatchesTheBitwiseCodec) {
     for (int length = 1; length <= 40; ++length)
       for (int n = 0; n < reps; ++n) {
         uint8_t pattern[8];
-        for (uint8_t& b : pattern) b = static_cast<uint8_t>(n == 0 ? 0xFF : n == 1 ? 0x00 : rng.next());
+        for (uint8_t& b : pattern)
+          b = static_cast<uint8_t>(n == 0 ? 0xFF : n == 1 ? 0x00 : rng.next());
         const uint32_t raw = n == 2 ? 0xFFFFFFFFu : static_cast<uint32_t>(rng.next());
         const std::string what = std::to_string(start) + "|" + std::to_string(length);
         LONGS_EQUAL_TEXT(bitwise_get(pattern, start, length),
@@ -469,10 +510,11 @@ TEST(CanScaling, FromRawIsRawTimesFactorToNearestAndRoundTrips) {
       const int64_t lo = encodable_min(m, s);
       for (int64_t raw = lo; raw <= raw_max(s); raw += step) {
         const Fixed v = kingpin::can::from_raw(static_cast<int32_t>(raw), s);
-        const int64_t want =
-            round_div(static_cast<fixed_helpers::Int128>(raw) * s.factor_num * Fixed::kOne, s.factor_den);
+        const int64_t want = round_div(
+            static_cast<fixed_helpers::Int128>(raw) * s.factor_num * Fixed::kOne, s.factor_den);
         if (v.raw() != want) FAIL((what + " from_raw " + std::to_string(raw)).c_str());
-        if (kingpin::can::to_raw(v, s) != raw) FAIL((what + " to_raw(from_raw) " + std::to_string(raw)).c_str());
+        if (kingpin::can::to_raw(v, s) != raw)
+          FAIL((what + " to_raw(from_raw) " + std::to_string(raw)).c_str());
       }
       if (lo > raw_min(s)) {  // "not available" decodes, but is never encoded
         const Fixed na = kingpin::can::from_raw(static_cast<int32_t>(raw_min(s)), s);
@@ -492,11 +534,13 @@ TEST(CanScaling, ToRawRoundsToNearestAndSaturates) {
       const SignalSpec& s = m.signals[k];
       for (int n = 0; n < 2000; ++n) {
         // Values up to ~4x the range of the signal, and beyond.
-        const int64_t r = n < 1000 ? static_cast<int64_t>(rng.next() % (uint64_t{1} << 42)) - (int64_t{1} << 41)
-                                   : rng.signed_log_uniform();
+        const int64_t r =
+            n < 1000 ? static_cast<int64_t>(rng.next() % (uint64_t{1} << 42)) - (int64_t{1} << 41)
+                     : rng.signed_log_uniform();
         const Fixed v = Fixed::from_raw(r);
-        fixed_helpers::Int128 q = round_div(static_cast<fixed_helpers::Int128>(v.raw()) * s.factor_den,
-                                            static_cast<fixed_helpers::Int128>(s.factor_num) * Fixed::kOne);
+        fixed_helpers::Int128 q =
+            round_div(static_cast<fixed_helpers::Int128>(v.raw()) * s.factor_den,
+                      static_cast<fixed_helpers::Int128>(s.factor_num) * Fixed::kOne);
         if (q > raw_max(s)) q = raw_max(s);
         if (q < encodable_min(m, s)) q = encodable_min(m, s);
         LONGS_EQUAL_TEXT(static_cast<int64_t>(q), kingpin::can::to_raw(v, s), where(m, s).c_str());
@@ -540,12 +584,24 @@ TEST(CanScaling, OtherFactorsAgreeWithExactRounding) {
       for (int n = 0; n < fixed_helpers::samples(3000, 300); ++n) {
         int64_t raw = 0;
         switch (n) {
-          case 0: raw = INT32_MIN; break;
-          case 1: raw = INT32_MAX; break;
-          case 2: raw = 65536; break;
-          case 3: raw = -65536; break;
-          case 4: raw = 65537; break;
-          case 5: raw = -65537; break;
+          case 0:
+            raw = INT32_MIN;
+            break;
+          case 1:
+            raw = INT32_MAX;
+            break;
+          case 2:
+            raw = 65536;
+            break;
+          case 3:
+            raw = -65536;
+            break;
+          case 4:
+            raw = 65537;
+            break;
+          case 5:
+            raw = -65537;
+            break;
           default:
             raw = n % 3 == 0 ? static_cast<int64_t>(static_cast<int32_t>(rng.next()))
                              : static_cast<int64_t>(rng.next() % 140001u) - 70000;
@@ -553,12 +609,15 @@ TEST(CanScaling, OtherFactorsAgreeWithExactRounding) {
         // Exact, then saturated as Fixed saturates (|raw| <= kMaxRaw).
         const fixed_helpers::Int128 x = static_cast<fixed_helpers::Int128>(raw) * num * Fixed::kOne;
         const fixed_helpers::Int128 ax = x < 0 ? -x : x;
-        const fixed_helpers::Int128 q = (2 * ax + den) / (2 * static_cast<fixed_helpers::Int128>(den));
+        const fixed_helpers::Int128 q =
+            (2 * ax + den) / (2 * static_cast<fixed_helpers::Int128>(den));
         const fixed_helpers::Int128 qs = q > Fixed::kMaxRaw ? Fixed::kMaxRaw : q;
         const int64_t want = static_cast<int64_t>(x < 0 ? -qs : qs);
-        LONGS_EQUAL_TEXT(want, kingpin::can::from_raw(static_cast<int32_t>(raw), s).raw(), what.c_str());
+        LONGS_EQUAL_TEXT(want, kingpin::can::from_raw(static_cast<int32_t>(raw), s).raw(),
+                         what.c_str());
         // to_raw at random values and at the ties around a random raw.
-        const int64_t v = static_cast<int64_t>(rng.next() % (uint64_t{1} << 42)) - (int64_t{1} << 41);
+        const int64_t v =
+            static_cast<int64_t>(rng.next() % (uint64_t{1} << 42)) - (int64_t{1} << 41);
         LONGS_EQUAL_TEXT(exact_raw(v, s, raw_min(s)), kingpin::can::to_raw(Fixed::from_raw(v), s),
                          what.c_str());
         int64_t ties[5];
@@ -634,13 +693,15 @@ TEST(CanScaling, EdgesAndSaturation) {
   // -1099511627.776 and -32768 x 0.01 x 2^24 = -5497558138.88, to nearest.
   CHECK(kingpin::can::from_raw(-32768, sg::kToe).raw() == -1099511628);
   CHECK(kingpin::can::from_raw(-32768, sg::kTravel).raw() == -5497558139);
-  CHECK(kingpin::can::from_raw(32767, sg::kCamber).raw() == 549739037);  // 32.767 x 2^24 = 549739036.672
+  CHECK(kingpin::can::from_raw(32767, sg::kCamber).raw() ==
+        549739037);  // 32.767 x 2^24 = 549739036.672
 }
 
 TEST_GROUP(CanMessages){};
 
 TEST(CanMessages, EncodeAlignmentByHand) {
-  kingpin::can::AlignmentOut a = {to_fixed(-1.234), to_fixed(0.5), to_fixed(5.678), true, false, true, false};
+  kingpin::can::AlignmentOut a = {
+      to_fixed(-1.234), to_fixed(0.5), to_fixed(5.678), true, false, true, false};
   const CanFrame f = kingpin::can::encode_alignment(kingpin::can::Corner::fl, a, 9);
   LONGS_EQUAL(0x220, f.id);
   LONGS_EQUAL(8, f.dlc);
@@ -695,10 +756,10 @@ TEST(CanMessages, EncodeModuleStatusByHand) {
 
 TEST(CanMessages, EncodeModuleConfigByHand) {
   using kingpin::can::CornerConfig;
-  const kingpin::can::ModuleConfigOut m = {
-      {CornerConfig::ok, CornerConfig::over_budget, CornerConfig::refused, CornerConfig::not_configured},
-      {12, 183, 255, 0},
-      {false, true, false, true}};
+  const kingpin::can::ModuleConfigOut m = {{CornerConfig::ok, CornerConfig::over_budget,
+                                            CornerConfig::refused, CornerConfig::not_configured},
+                                           {12, 183, 255, 0},
+                                           {false, true, false, true}};
   const CanFrame f = kingpin::can::encode_module_config(m, 9);
   LONGS_EQUAL(0x2F1, f.id);
   LONGS_EQUAL(8, f.dlc);
@@ -746,7 +807,8 @@ TEST(CanMessages, EncodeDecodeSensorRoundTrip) {
     const int32_t raw = static_cast<int32_t>(rng.next() % 65536u) - 32768;
     const uint8_t status = static_cast<uint8_t>(rng.next());
     const uint8_t counter = static_cast<uint8_t>(rng.next() & 15u);
-    const uint32_t id = rng.next() % 2 == 0 ? 0x130u : 0x120u + static_cast<uint32_t>(rng.next() % 4u);
+    const uint32_t id =
+        rng.next() % 2 == 0 ? 0x130u : 0x120u + static_cast<uint32_t>(rng.next() % 4u);
     const CanFrame f = kingpin::can::encode_sensor(id, raw, status, counter);
     const CanFrame ref = fake_bus::ref_sensor_frame(id, raw, status, counter);
     MEMCMP_EQUAL(ref.data, f.data, 8);
@@ -763,13 +825,14 @@ TEST(CanMessages, EncodeDecodeSensorRoundTrip) {
 TEST(CanMessages, EncodersMatchTheReferenceCodec) {
   namespace sg = kingpin::can::signal;
   fixed_helpers::Rng rng(220);
-  const SignalSpec* value_signals[] = {&sg::kCamber, &sg::kToe, &sg::kCaster,
+  const SignalSpec* value_signals[] = {&sg::kCamber, &sg::kToe,   &sg::kCaster,
                                        &sg::kKpi,    &sg::kScrub, &sg::kTrail};
   // Candidate values: random Q24 values up to ~4x each range, extremes, and
   // the ties around the lowest and highest raw of each value signal.
   std::vector<int64_t> values = {0, 1, -1, Fixed::kMaxRaw, Fixed::kMinRaw};
   for (const SignalSpec* s : value_signals)
-    for (int64_t k : {raw_min(*s) - 1, raw_min(*s), raw_max(*s) - 1, raw_max(*s), int64_t{0}, int64_t{-1}}) {
+    for (int64_t k :
+         {raw_min(*s) - 1, raw_min(*s), raw_max(*s) - 1, raw_max(*s), int64_t{0}, int64_t{-1}}) {
       int64_t t[5];
       tie_values(*s, k, t);
       values.insert(values.end(), t, t + 5);
@@ -787,9 +850,12 @@ TEST(CanMessages, EncodersMatchTheReferenceCodec) {
                                           rng.next() % 2 == 0,     rng.next() % 2 == 0,
                                           rng.next() % 2 == 0};
     CanFrame want = blank(0x220 + static_cast<uint32_t>(c));
-    fake_bus::ref_put(want.data, 0, 16, static_cast<uint32_t>(exact_raw(a.camber_deg.raw(), sg::kCamber, -32768)));
-    fake_bus::ref_put(want.data, 16, 16, static_cast<uint32_t>(exact_raw(a.toe_deg.raw(), sg::kToe, -32768)));
-    fake_bus::ref_put(want.data, 32, 16, static_cast<uint32_t>(exact_raw(a.caster_deg.raw(), sg::kCaster, -32768)));
+    fake_bus::ref_put(want.data, 0, 16,
+                      static_cast<uint32_t>(exact_raw(a.camber_deg.raw(), sg::kCamber, -32768)));
+    fake_bus::ref_put(want.data, 16, 16,
+                      static_cast<uint32_t>(exact_raw(a.toe_deg.raw(), sg::kToe, -32768)));
+    fake_bus::ref_put(want.data, 32, 16,
+                      static_cast<uint32_t>(exact_raw(a.caster_deg.raw(), sg::kCaster, -32768)));
     fake_bus::ref_put(want.data, 48, 4, counter & 0x0Fu);
     fake_bus::ref_put(want.data, 52, 1, a.valid ? 1u : 0u);
     fake_bus::ref_put(want.data, 53, 1, a.sensor_fault ? 1u : 0u);
@@ -804,9 +870,12 @@ TEST(CanMessages, EncodersMatchTheReferenceCodec) {
     const kingpin::can::SteeringAxisOut sa = {Fixed::from_raw(pick()), Fixed::from_raw(pick()),
                                               Fixed::from_raw(pick()), rng.next() % 2 == 0};
     CanFrame want_s = blank(0x230 + static_cast<uint32_t>(c));
-    fake_bus::ref_put(want_s.data, 0, 16, static_cast<uint32_t>(exact_raw(sa.kpi_deg.raw(), sg::kKpi, -32768)));
-    fake_bus::ref_put(want_s.data, 16, 16, static_cast<uint32_t>(exact_raw(sa.scrub_mm.raw(), sg::kScrub, -32768)));
-    fake_bus::ref_put(want_s.data, 32, 16, static_cast<uint32_t>(exact_raw(sa.trail_mm.raw(), sg::kTrail, -32768)));
+    fake_bus::ref_put(want_s.data, 0, 16,
+                      static_cast<uint32_t>(exact_raw(sa.kpi_deg.raw(), sg::kKpi, -32768)));
+    fake_bus::ref_put(want_s.data, 16, 16,
+                      static_cast<uint32_t>(exact_raw(sa.scrub_mm.raw(), sg::kScrub, -32768)));
+    fake_bus::ref_put(want_s.data, 32, 16,
+                      static_cast<uint32_t>(exact_raw(sa.trail_mm.raw(), sg::kTrail, -32768)));
     fake_bus::ref_put(want_s.data, 48, 4, counter & 0x0Fu);
     fake_bus::ref_put(want_s.data, 52, 1, sa.valid ? 1u : 0u);
     want_s.data[7] = fake_bus::ref_e2e_crc(want_s.id, want_s.data);
@@ -816,8 +885,8 @@ TEST(CanMessages, EncodersMatchTheReferenceCodec) {
     MEMCMP_EQUAL(want_s.data, got_s.data, 8);
 
     const kingpin::can::ModuleStatusOut st = {
-        static_cast<uint8_t>(rng.next()), static_cast<uint8_t>(rng.next()),
-        static_cast<uint8_t>(rng.next()), static_cast<uint8_t>(rng.next()),
+        static_cast<uint8_t>(rng.next()),  static_cast<uint8_t>(rng.next()),
+        static_cast<uint8_t>(rng.next()),  static_cast<uint8_t>(rng.next()),
         static_cast<uint16_t>(rng.next()), static_cast<kingpin::can::ModuleState>(rng.next() % 4u)};
     CanFrame want_m = blank(0x2F0);
     fake_bus::ref_put(want_m.data, 0, 8, st.crc_errors);

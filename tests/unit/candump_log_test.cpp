@@ -20,8 +20,8 @@
 
 using kingpin::can::CanFrame;
 using kingpin::host::CandumpReader;
-using kingpin::host::FrameKind;
 using kingpin::host::format_log_line;
+using kingpin::host::FrameKind;
 using kingpin::host::InputError;
 using kingpin::host::LogFrame;
 using kingpin::host::parse_log_line;
@@ -38,14 +38,17 @@ std::string error_of(const std::string& line) {
   return "";
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 }  // namespace
 
 TEST_GROUP(CandumpLog){};
 
 TEST(CandumpLog, ReadsTheExampleLine) {
-  const std::optional<LogFrame> f = parse_log_line("(1700000000.123456) vcan0 120#D204000000000066");
+  const std::optional<LogFrame> f =
+      parse_log_line("(1700000000.123456) vcan0 120#D204000000000066");
   CHECK(f.has_value());
   STRCMP_EQUAL("1700000000.123456", f->timestamp.c_str());
   UNSIGNED_LONGLONGS_EQUAL(1700000000123456ull, f->time_us);
@@ -138,14 +141,17 @@ TEST(CandumpLog, RefusesOtherLineShapes) {
   CHECK(contains(error_of("(17000a0000.000000) vcan0 120#00"), "SECONDS.FRACTION"));
   CHECK(contains(error_of("(1.0000000001) vcan0 120#00"), "SECONDS.FRACTION"));
   CHECK(contains(error_of("(1.000000) vcan0"), "INTERFACE ID#DATA"));
-  CHECK(contains(error_of("(1.000000) vcan0 120#00 extra"), "unexpected text after the frame: 'extra'"));
+  CHECK(contains(error_of("(1.000000) vcan0 120#00 extra"),
+                 "unexpected text after the frame: 'extra'"));
   // After a direction, which may be there, the field that may not is named.
-  CHECK(contains(error_of("(1.000000) vcan0 120#00 R extra"), "unexpected text after the frame: 'extra'"));
+  CHECK(contains(error_of("(1.000000) vcan0 120#00 R extra"),
+                 "unexpected text after the frame: 'extra'"));
   CHECK(contains(error_of("(1.000000) averyveryverylongname0 120#00"), "15 characters"));
 }
 
 TEST(CandumpLog, ReaderNamesTheFileAndLine) {
-  std::istringstream in("(1.000000) vcan0 120#00\n\n# note\n(1.010000) vcan0 121#00\n(1.020000) vcan0 FD##0\n");
+  std::istringstream in(
+      "(1.000000) vcan0 120#00\n\n# note\n(1.010000) vcan0 121#00\n(1.020000) vcan0 FD##0\n");
   CandumpReader reader(in, "run.log");
   LogFrame f;
   CHECK(reader.next(f));
@@ -203,7 +209,8 @@ TEST(CandumpLog, ReadsCanFdFramesWithTheirLengthAndFlags) {
   CHECK(contains(error_of("(1.000000) vcan0 120##0zz"), "CAN FD data 'zz'"));
   CHECK(contains(error_of("(1.000000) vcan0 120##"), "ID##FDATA"));
   CHECK(contains(error_of("(1.000000) vcan0 120##0112233445566778899"), "9 bytes"));
-  CHECK(contains(error_of("(1.000000) vcan0 120##0" + std::string(130, 'A')), "more than 64 bytes"));
+  CHECK(
+      contains(error_of("(1.000000) vcan0 120##0" + std::string(130, 'A')), "more than 64 bytes"));
 }
 
 // candump's default output as can-utils' lib.c prints it (log2long writes
@@ -250,11 +257,14 @@ TEST(CandumpLog, ReadsCandumpsDefaultOutput) {
 }
 
 TEST(CandumpLog, RefusesBrokenDefaultOutputLines) {
-  CHECK(contains(read_all("  vcan0  120   [8]  D2 04\n").error, "t.log:1: expected 8 data bytes, got 2"));
-  CHECK(contains(read_all("  vcan0  120   [9]  D2 04\n").error, "length '[9]': expected [0]..[8], {0}..{F} (candump -8's raw DLC), or [NN]"));
+  CHECK(contains(read_all("  vcan0  120   [8]  D2 04\n").error,
+                 "t.log:1: expected 8 data bytes, got 2"));
+  CHECK(contains(read_all("  vcan0  120   [9]  D2 04\n").error,
+                 "length '[9]': expected [0]..[8], {0}..{F} (candump -8's raw DLC), or [NN]"));
   CHECK(contains(read_all("  vcan0  120  [13]  D2 04\n").error, "CAN FD length [13]"));
   CHECK(contains(read_all("  vcan0  120   [1]  0x\n").error, "data byte '0x'"));
-  CHECK(contains(read_all("  vcan0  120   [1]  01 extra\n").error, "unexpected text after the 1 data bytes"));
+  CHECK(contains(read_all("  vcan0  120   [1]  01 extra\n").error,
+                 "unexpected text after the 1 data bytes"));
   CHECK(contains(read_all("  vcan0  120   [1]  00000001\n").error, "binary"));
   CHECK(contains(read_all("(1.5  vcan0  120   [1]  01\n").error, "timestamp without its ')'"));
 }
@@ -264,7 +274,8 @@ TEST(CandumpLog, RefusesBrokenDefaultOutputLines) {
 // leap second: candump prints POSIX time, whose seconds are 00..59.
 TEST(CandumpLog, RefusesADateOrTimeThatDoesNotExist) {
   const auto line = [](const std::string& when) {
-    return "(2023-11-14 22:13:20.000000)  can0  120   [1]  01\n(" + when + ")  can0  120   [1]  02\n";
+    return "(2023-11-14 22:13:20.000000)  can0  120   [1]  01\n(" + when +
+           ")  can0  120   [1]  02\n";
   };
   const struct {
     const char* when;
@@ -272,14 +283,16 @@ TEST(CandumpLog, RefusesADateOrTimeThatDoesNotExist) {
   } refused[] = {
       {"2023-02-30 10:00:00.000000", "day 30 does not exist: February 2023 has 28 days"},
       {"2023-02-29 10:00:00.000000", "day 29 does not exist: February 2023 has 28 days"},
-      {"2100-02-29 10:00:00.000000", "day 29 does not exist: February 2100 has 28 days"},  // not a leap year
+      {"2100-02-29 10:00:00.000000",
+       "day 29 does not exist: February 2100 has 28 days"},  // not a leap year
       {"2023-04-31 10:00:00.000000", "day 31 does not exist: April 2023 has 30 days"},
       {"2023-11-00 10:00:00.000000", "day 00 does not exist: November 2023 has 30 days"},
       {"2023-13-01 10:00:00.000000", "month 13 does not exist (01..12)"},
       {"2023-00-01 10:00:00.000000", "month 00 does not exist (01..12)"},
       {"2023-11-14 24:00:00.000000", "hour 24 does not exist (00..23)"},
       {"2023-11-14 12:60:00.000000", "minute 60 does not exist (00..59)"},
-      {"2016-12-31 23:59:60.000000", "second 60, a leap second: candump's clock (POSIX time) has none"},
+      {"2016-12-31 23:59:60.000000",
+       "second 60, a leap second: candump's clock (POSIX time) has none"},
       {"2023-11-14 12:00:61", "second 61 does not exist (00..59)"},
       {"1969-12-31 23:59:59.000000", "year 1969 is before 1970"},
   };
@@ -290,7 +303,8 @@ TEST(CandumpLog, RefusesADateOrTimeThatDoesNotExist) {
   }
   // Text of another form still hears which forms there are.
   CHECK(contains(read_all(line("2023-11-14T10:00:00")).error,
-                 "t.log:2: timestamp '2023-11-14T10:00:00': expected SECONDS.FRACTION or YYYY-MM-DD HH:MM:SS.FRACTION"));
+                 "t.log:2: timestamp '2023-11-14T10:00:00': expected SECONDS.FRACTION or "
+                 "YYYY-MM-DD HH:MM:SS.FRACTION"));
   // Days that exist: leap days of leap years, month ends, the last microsecond of a year.
   const struct {
     const char* when;
@@ -313,7 +327,9 @@ TEST(CandumpLog, RefusesADateOrTimeThatDoesNotExist) {
 // An ASC file's date header is not read (its times are the events' own
 // seconds), so an impossible one changes no time and is let be.
 TEST(CandumpLog, AnAscDateHeaderChangesNoTime) {
-  const ReadAll r = read_all("date Thu Feb 30 25:61:60 2023\nbase hex  timestamps absolute\n   0.250000 1  120  Rx   d 1 01\n");
+  const ReadAll r = read_all(
+      "date Thu Feb 30 25:61:60 2023\nbase hex  timestamps absolute\n   0.250000 1  120  Rx   d 1 "
+      "01\n");
   STRCMP_EQUAL("", r.error.c_str());
   LONGS_EQUAL(1, r.frames.size());
   UNSIGNED_LONGLONGS_EQUAL(250000, r.frames[0].time_us);
@@ -329,12 +345,16 @@ TEST(CandumpLog, ReadsVectorAsc) {
       "// version 9.0.0\n"
       "Begin Triggerblock Tue Nov 14 22:13:20 2023\n"
       "   0.000000 Start of measurement\n"
-      "   0.000123 1  120             Rx   d 8 D2 04 00 00 00 00 00 66  Length = 240000 BitCount = 124 ID = 288\n"
+      "   0.000123 1  120             Rx   d 8 D2 04 00 00 00 00 00 66  Length = 240000 BitCount = "
+      "124 ID = 288\n"
       "   0.100000 2  12345678x       Tx   d 2 01 02\n"
       "   0.200000 1  120             Rx   r 8\n"
-      "   0.300000 CANFD   1 Rx        123                                   1 0 9 12 11 22 33 44 55 66 77 88 99 AA BB CC   130000  130     3000 0 0 0 0 0\n"
-      "   0.350000 CANFD   1 Rx        124  Engine_Data   0 0 8  8 01 02 03 04 05 06 07 08   130000  130     1000 0 0 0 0 0\n"
-      "   0.360000 CANFD   1 Rx        125                                   0 0 3 3 0A 0B 0C   130000  130     0 0 0 0 0 0\n"
+      "   0.300000 CANFD   1 Rx        123                                   1 0 9 12 11 22 33 44 "
+      "55 66 77 88 99 AA BB CC   130000  130     3000 0 0 0 0 0\n"
+      "   0.350000 CANFD   1 Rx        124  Engine_Data   0 0 8  8 01 02 03 04 05 06 07 08   "
+      "130000  130     1000 0 0 0 0 0\n"
+      "   0.360000 CANFD   1 Rx        125                                   0 0 3 3 0A 0B 0C   "
+      "130000  130     0 0 0 0 0 0\n"
       "   0.400000 1  ErrorFrame\n"
       "   0.500000 1  Statistic: D 0 R 0 XD 0 XR 0 E 0 O 0 B 0.00%\n"
       "End TriggerBlock\n");
@@ -357,7 +377,8 @@ TEST(CandumpLog, ReadsVectorAsc) {
   LONGS_EQUAL(1, r.frames[3].fd_flags & 1);
   CHECK(r.frames[4].kind == FrameKind::fd);  // with a symbolic name
   LONGS_EQUAL(8, r.frames[4].fd_length);
-  CHECK(r.frames[5].kind == FrameKind::data);  // a classic frame in CANFD format (flags without 0x1000)
+  CHECK(r.frames[5].kind ==
+        FrameKind::data);  // a classic frame in CANFD format (flags without 0x1000)
   LONGS_EQUAL(3, r.frames[5].frame.dlc);
   LONGS_EQUAL(0x0C, r.frames[5].frame.data[2]);
   CHECK(r.frames[6].kind == FrameKind::error);
@@ -382,18 +403,25 @@ TEST(CandumpLog, ReadsAscInDecimalWithRelativeTimes) {
 
 TEST(CandumpLog, RefusesBrokenAscLines) {
   const std::string head = "date Tue Nov 14 22:13:20 2023\nbase hex  timestamps absolute\n";
-  CHECK(contains(read_all(head + "   0.1 1  120  Rx   d 8 01 02\n").error, "t.log:3: expected 8 data bytes, got 2"));
+  CHECK(contains(read_all(head + "   0.1 1  120  Rx   d 8 01 02\n").error,
+                 "t.log:3: expected 8 data bytes, got 2"));
   CHECK(contains(read_all(head + "   0.1 1  800  Rx   d 1 01\n").error, "identifier '800'"));
   CHECK(contains(read_all(head + "   0.1 1  120  Rx   d 1 1FF\n").error, "data byte '1FF'"));
-  CHECK(contains(read_all(head + "   0.1 CANFD 1 Rx 120 0 0 9 8 01 02 03 04 05 06 07 08 1 2 1000\n").error,
-                 "length 8 does not match DLC 9"));
+  CHECK(contains(
+      read_all(head + "   0.1 CANFD 1 Rx 120 0 0 9 8 01 02 03 04 05 06 07 08 1 2 1000\n").error,
+      "length 8 does not match DLC 9"));
   CHECK(contains(read_all(head + "   0.1 CANXL 1 Rx 120\n").error, "CAN XL"));
   // Each refusal says what was expected.
-  CHECK(contains(read_all(head + "   0.1 1  120  Rx   r 88\n").error, "remote frame DLC '88': expected one hex digit"));
+  CHECK(contains(read_all(head + "   0.1 1  120  Rx   r 88\n").error,
+                 "remote frame DLC '88': expected one hex digit"));
   CHECK(contains(read_all(head + "   0.1 CANFD 1 Rx 120 0 0 9 123 01\n").error,
-                 "CANFD: DLC '9' and length '123': expected one hex digit and a byte count of 1 or 2 decimal digits"));
-  CHECK(contains(read_all(head + "   0.1 CANFD 1 Rx 120 0 0 9 12 01 02 03 04 05 06 07 08 09 0A 0B 0C 1 2 0\n").error,
-                 "CANFD line of a classic frame (its flags lack 0x1000) with 12 bytes: a classic frame holds 0..8"));
+                 "CANFD: DLC '9' and length '123': expected one hex digit and a byte count of 1 or "
+                 "2 decimal digits"));
+  CHECK(contains(
+      read_all(head + "   0.1 CANFD 1 Rx 120 0 0 9 12 01 02 03 04 05 06 07 08 09 0A 0B 0C 1 2 0\n")
+          .error,
+      "CANFD line of a classic frame (its flags lack 0x1000) with 12 bytes: a classic frame holds "
+      "0..8"));
   CHECK(contains(read_all(head + "garbage here\n").error, "t.log:3: expected a Vector ASC line"));
 }
 
@@ -402,10 +430,12 @@ TEST(CandumpLog, CallsABinaryFileNotATextLog) {
   std::string blf = "LOGG";
   blf += std::string("\x90\x00\x00\x00\x01\x02", 6);
   CHECK(contains(read_all(blf).error, "t.log:1: not a text log: this is a Vector BLF file"));
-  const std::string nul = "(1.000000) vcan0 120#00\n(1.0" + std::string(1, '\0') + "00) vcan0 120#00\n";
+  const std::string nul =
+      "(1.000000) vcan0 120#00\n(1.0" + std::string(1, '\0') + "00) vcan0 120#00\n";
   const std::string e = read_all(nul).error;
   CHECK_TEXT(contains(e, "t.log:2: not a text log: binary data (byte 0x00)"), e.c_str());
-  CHECK(contains(read_all(std::string(5000, 'x')).error, "t.log:1: a line longer than 4096 characters"));
+  CHECK(contains(read_all(std::string(5000, 'x')).error,
+                 "t.log:1: a line longer than 4096 characters"));
   // Told by content before any line is read: a BLF with no newline in its
   // first 4096 bytes, a PNG (whose first "line" looked like candump output),
   // a pcap capture, a NUL or control byte however far down.
@@ -413,22 +443,29 @@ TEST(CandumpLog, CallsABinaryFileNotATextLog) {
   CHECK(contains(read_all(long_blf).error, "t.log:1: not a text log: this is a Vector BLF file"));
   const std::string png("\x89PNG\r\n\x1A\n\0\0\0\rIHDR", 16);
   CHECK(contains(read_all(png).error, "t.log:1: not a text log: this is a PNG image"));
-  CHECK(contains(read_all(std::string("\xD4\xC3\xB2\xA1\x02\x00\x04\x00", 8)).error, "t.log:1: not a text log: this is a pcap capture"));
-  std::string far = "(1.000000) vcan0 120#00\n(1.000000) vcan0 120#00\n" + std::string(8000, 'x') + "\x02";
+  CHECK(contains(read_all(std::string("\xD4\xC3\xB2\xA1\x02\x00\x04\x00", 8)).error,
+                 "t.log:1: not a text log: this is a pcap capture"));
+  std::string far =
+      "(1.000000) vcan0 120#00\n(1.000000) vcan0 120#00\n" + std::string(8000, 'x') + "\x02";
   CHECK(contains(read_all(far).error, "t.log:3: not a text log: binary data (byte 0x02)"));
   std::string late;
-  for (int i = 0; i < 5000; ++i) late += "(1.000000) vcan0 120#00\n";  // past the first 64 KiB chunk
+  for (int i = 0; i < 5000; ++i)
+    late += "(1.000000) vcan0 120#00\n";  // past the first 64 KiB chunk
   late += "\x7F\n";
   CHECK(contains(read_all(late).error, "t.log:5001: not a text log: binary data (byte 0x7F)"));
-  CHECK(contains(read_all(" \x1B[1;34m vcan0  120   [1]  01\x1B[0m\n").error, "t.log:1: colour codes in the log (candump -c)"));
+  CHECK(contains(read_all(" \x1B[1;34m vcan0  120   [1]  01\x1B[0m\n").error,
+                 "t.log:1: colour codes in the log (candump -c)"));
   // A byte-order mark before an ASC header (Windows tools write one) is no binary.
-  const ReadAll bom = read_all("\xEF\xBB\xBF" "date Tue Nov 14 22:13:20 2023\n   0.1 1  120  Rx   d 1 01\n");
+  const ReadAll bom = read_all(
+      "\xEF\xBB\xBF"
+      "date Tue Nov 14 22:13:20 2023\n   0.1 1  120  Rx   d 1 01\n");
   STRCMP_EQUAL("", bom.error.c_str());
   LONGS_EQUAL(1, bom.frames.size());
 }
 
 TEST(CandumpLog, TheFirstFrameLineDecidesTheFormat) {
-  const ReadAll r = read_all("# captured on the rig\n\n(1.000000) vcan0 120#00\n  vcan0  120   [1]  00\n");
+  const ReadAll r =
+      read_all("# captured on the rig\n\n(1.000000) vcan0 120#00\n  vcan0  120   [1]  00\n");
   CHECK(r.format == kingpin::host::LogFormat::candump_log);
   LONGS_EQUAL(1, r.frames.size());
   CHECK(contains(r.error, "t.log:4: expected a timestamp"));

@@ -133,7 +133,8 @@ TEST(CoordinateRange, FixedEngineHoldsTheDoubleAtTheEdgeOfTheRange) {
                                          {pd.lbj, to_double(pf.lbj)},
                                          {pd.tro, to_double(pf.tro)},
                                          {ad.contact_point, to_double(af.contact_point)}};
-      for (const auto& p : points) worst_point = fmax(worst_point, geometries::distance(p[0], p[1]));
+      for (const auto& p : points)
+        worst_point = fmax(worst_point, geometries::distance(p[0], p[1]));
     }
   char buf[120];
   snprintf(buf, sizeof buf, "x%.1f: fixed vs double, worst angle %.2e deg, worst point %.2e mm", k,
@@ -192,8 +193,8 @@ TEST(CoordinateRange, FixedInstantCentresHoldTheDouble) {
       CHECK(kingpin::march(kf, pf, {Fixed(), Fixed()}, {to_fixed(travel), to_fixed(rack)}).status ==
             kingpin::SolveStatus::ok);
       const kingpin::Characteristics<double> cd = kingpin::characteristics(kd, pd, {travel, rack});
-      const kingpin::Characteristics<double> cf =
-          kingpin::host::to_double(kingpin::characteristics(kf, pf, {to_fixed(travel), to_fixed(rack)}));
+      const kingpin::Characteristics<double> cf = kingpin::host::to_double(
+          kingpin::characteristics(kf, pf, {to_fixed(travel), to_fixed(rack)}));
       const kingpin::Optional2<double> pairs[3][2] = {{cd.front_view_ic, cf.front_view_ic},
                                                       {cd.side_view_ic, cf.side_view_ic},
                                                       {cd.roll_centre, cf.roll_centre}};
@@ -204,7 +205,8 @@ TEST(CoordinateRange, FixedInstantCentresHoldTheDouble) {
       }
     }
   char buf[100];
-  snprintf(buf, sizeof buf, "fixed vs double instant centres: worst error %.2e x (1 + distance)", worst);
+  snprintf(buf, sizeof buf, "fixed vs double instant centres: worst error %.2e x (1 + distance)",
+           worst);
   UT_PRINT(buf);
   CHECK(worst <= 1e-5);  // 0.01 mm per metre
 }

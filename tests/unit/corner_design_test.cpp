@@ -1,9 +1,9 @@
 // A corner design stands apart from its file: it converts to another number
 // type and back unchanged, and the core builds its linkage from the design
 // alone, with no source map.
+#include "model/corner_design.hpp"
 #include "common/math_double.hpp"
 #include "kinematics/make_linkage.hpp"
-#include "model/corner_design.hpp"
 #include "model/geometry_file.hpp"
 
 #include "CppUTest/TestHarness.h"

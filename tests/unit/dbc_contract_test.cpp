@@ -430,18 +430,21 @@ TEST(DbcContract, MessagesAreExactlyTheCodecsWithIdNameDlcAndTransmitter) {
       problems.push_back("missing BO_ " + std::to_string(e.id) + " " + e.name);
       continue;
     }
-    const std::string at = "BO_ " + std::to_string(e.id) + " (line " + std::to_string(m->line) + ")";
+    const std::string at =
+        "BO_ " + std::to_string(e.id) + " (line " + std::to_string(m->line) + ")";
     if (m->name != e.name) problems.push_back(at + ": name " + m->name + ", codec " + e.name);
     if (m->dlc != 8) problems.push_back(at + ": DLC " + std::to_string(m->dlc) + ", not 8");
     const std::string tx = expected_transmitter(e.spec->name);
-    if (m->transmitter != tx) problems.push_back(at + ": transmitter " + m->transmitter + ", not " + tx);
+    if (m->transmitter != tx)
+      problems.push_back(at + ": transmitter " + m->transmitter + ", not " + tx);
   }
   std::set<uint32_t> seen;
   std::set<std::string> names;
   for (const auto& m : dbc.messages) {
     if (expected_ids.count(m.id) == 0)
       problems.push_back("BO_ " + std::to_string(m.id) + " " + m.name + " is not in the codec");
-    if (!seen.insert(m.id).second) problems.push_back("BO_ id " + std::to_string(m.id) + " repeated");
+    if (!seen.insert(m.id).second)
+      problems.push_back("BO_ id " + std::to_string(m.id) + " repeated");
     if (!names.insert(m.name).second) problems.push_back("BO_ name " + m.name + " repeated");
   }
   report(problems);
@@ -463,7 +466,8 @@ TEST(DbcContract, SignalsEqualTheCodecsLayoutAndScaling) {
       }
       const std::string where = at + " (line " + std::to_string(s->line) + ")";
       if (s->start != c.start)
-        problems.push_back(where + ": start " + std::to_string(s->start) + ", codec " + std::to_string(c.start));
+        problems.push_back(where + ": start " + std::to_string(s->start) + ", codec " +
+                           std::to_string(c.start));
       if (s->length != c.length)
         problems.push_back(where + ": length " + std::to_string(s->length) + ", codec " +
                            std::to_string(c.length));
@@ -472,19 +476,23 @@ TEST(DbcContract, SignalsEqualTheCodecsLayoutAndScaling) {
         problems.push_back(where + std::string(": signedness ") + (s->is_signed ? "-" : "+") +
                            ", codec " + (c.is_signed ? "-" : "+"));
       if (!decimal_equals(s->factor, 1, c.factor_num, c.factor_den))
-        problems.push_back(where + ": factor " + s->factor + ", codec " + std::to_string(c.factor_num) +
-                           "/" + std::to_string(c.factor_den));
-      if (!decimal_equals(s->offset, 0, 1, 1)) problems.push_back(where + ": offset " + s->offset + ", not 0");
-      if (s->unit != c.unit) problems.push_back(where + ": unit \"" + s->unit + "\", codec \"" + c.unit + "\"");
+        problems.push_back(where + ": factor " + s->factor + ", codec " +
+                           std::to_string(c.factor_num) + "/" + std::to_string(c.factor_den));
+      if (!decimal_equals(s->offset, 0, 1, 1))
+        problems.push_back(where + ": offset " + s->offset + ", not 0");
+      if (s->unit != c.unit)
+        problems.push_back(where + ": unit \"" + s->unit + "\", codec \"" + c.unit + "\"");
       const int64_t lo = raw_min(c);
       const int64_t hi = raw_max(c);
       const bool min_ok = decimal_equals(s->min, lo, c.factor_num, c.factor_den) ||
                           (has_not_available(c.name) && lo == can::kNotAvailable &&
                            decimal_equals(s->min, lo + 1, c.factor_num, c.factor_den));
       if (!min_ok)
-        problems.push_back(where + ": min " + s->min + ", raw range gives " + ratio_text(lo, c.factor_num, c.factor_den));
+        problems.push_back(where + ": min " + s->min + ", raw range gives " +
+                           ratio_text(lo, c.factor_num, c.factor_den));
       if (!decimal_equals(s->max, hi, c.factor_num, c.factor_den))
-        problems.push_back(where + ": max " + s->max + ", raw range gives " + ratio_text(hi, c.factor_num, c.factor_den));
+        problems.push_back(where + ": max " + s->max + ", raw range gives " +
+                           ratio_text(hi, c.factor_num, c.factor_den));
       const std::set<std::string> rx(s->receivers.begin(), s->receivers.end());
       if (rx != expected_receivers(e.spec->name) || rx.size() != s->receivers.size()) {
         std::string list;
@@ -494,9 +502,11 @@ TEST(DbcContract, SignalsEqualTheCodecsLayoutAndScaling) {
     }
     std::set<std::string> dbc_names;
     for (const auto& s : m->signals) {
-      if (!dbc_names.insert(s.name).second) problems.push_back(e.name + "." + s.name + ": SG_ repeated");
+      if (!dbc_names.insert(s.name).second)
+        problems.push_back(e.name + "." + s.name + ": SG_ repeated");
       if (codec_names.count(s.name) == 0)
-        problems.push_back(e.name + "." + s.name + " (line " + std::to_string(s.line) + "): not in the codec");
+        problems.push_back(e.name + "." + s.name + " (line " + std::to_string(s.line) +
+                           "): not in the codec");
     }
   }
   report(problems);
@@ -516,15 +526,18 @@ TEST(DbcContract, CycleTimesAreTheCodecs) {
       }
       value = def->second;
     } else {
-      if (it->second.size() != 1) problems.push_back(e.name + ": GenMsgCycleTime given more than once");
+      if (it->second.size() != 1)
+        problems.push_back(e.name + ": GenMsgCycleTime given more than once");
       value = it->second.front();
     }
     // Event-driven messages go out at least every kSilentRepeatUs (at 10 Hz
     // while their corner is silent): that is their cycle time.
-    const uint64_t expected = e.cycle_ms != 0 ? e.cycle_ms : kingpin::module::kSilentRepeatUs / 1000;
+    const uint64_t expected =
+        e.cycle_ms != 0 ? e.cycle_ms : kingpin::module::kSilentRepeatUs / 1000;
     if (value != std::to_string(expected))
-      problems.push_back(e.name + ": GenMsgCycleTime " + value + ", expected " + std::to_string(expected) +
-                         (e.cycle_ms != 0 ? " (codec cycle_ms)" : " (the module's silent-corner period)"));
+      problems.push_back(
+          e.name + ": GenMsgCycleTime " + value + ", expected " + std::to_string(expected) +
+          (e.cycle_ms != 0 ? " (codec cycle_ms)" : " (the module's silent-corner period)"));
   }
   for (const auto& [id, v] : dbc.cycle_times)
     if (find_message(dbc, id) == nullptr)
@@ -535,9 +548,12 @@ TEST(DbcContract, CycleTimesAreTheCodecs) {
 TEST(DbcContract, EveryAttributeUsedIsDefined) {
   for (const auto& [name, line] : dbc.attributes_used)
     if (dbc.attribute_names.count(name) == 0)
-      problems.push_back("line " + std::to_string(line) + ": attribute " + name + " is used but has no BA_DEF_");
-  for (const char* name : {"GenMsgCycleTime", "GenMsgSendType", "GenSigStartValue", "VFrameFormat", "DBName", "KingpinE2E"})
-    if (dbc.attribute_names.count(name) == 0) problems.push_back(std::string("no BA_DEF_ for ") + name);
+      problems.push_back("line " + std::to_string(line) + ": attribute " + name +
+                         " is used but has no BA_DEF_");
+  for (const char* name : {"GenMsgCycleTime", "GenMsgSendType", "GenSigStartValue", "VFrameFormat",
+                           "DBName", "KingpinE2E"})
+    if (dbc.attribute_names.count(name) == 0)
+      problems.push_back(std::string("no BA_DEF_ for ") + name);
   report(problems);
 }
 
@@ -548,8 +564,8 @@ TEST(DbcContract, ValueTablesNameStatusNotAvailableFlagsAndState) {
     if (t == dbc.values.end() || t->second.count(raw) == 0) {
       problems.push_back(msg + "." + sig + ": no VAL_ for " + std::to_string(raw));
     } else if (!name.empty() && t->second.at(raw) != name) {
-      problems.push_back(msg + "." + sig + ": VAL_ " + std::to_string(raw) + " is \"" + t->second.at(raw) +
-                         "\", expected \"" + name + "\"");
+      problems.push_back(msg + "." + sig + ": VAL_ " + std::to_string(raw) + " is \"" +
+                         t->second.at(raw) + "\", expected \"" + name + "\"");
     }
   };
   const std::pair<can::ModuleState, const char*> states[] = {
@@ -579,8 +595,8 @@ TEST(DbcContract, ValueTablesNameStatusNotAvailableFlagsAndState) {
           const auto t = dbc.values.find({e.id, name});
           if (t != dbc.values.end() && t->second.count(raw) != 0 &&
               lower_alnum(t->second.at(raw)) != lower_alnum(label))
-            problems.push_back(e.name + ".State: VAL_ " + std::to_string(raw) + " \"" + t->second.at(raw) +
-                               "\" is not ModuleState::" + label);
+            problems.push_back(e.name + ".State: VAL_ " + std::to_string(raw) + " \"" +
+                               t->second.at(raw) + "\" is not ModuleState::" + label);
         }
         const auto t = dbc.values.find({e.id, name});
         if (t != dbc.values.end() && t->second.size() != std::size(states))
@@ -593,16 +609,20 @@ TEST(DbcContract, ValueTablesNameStatusNotAvailableFlagsAndState) {
     const DbcMessage* m = find_message(dbc, key.first);
     const DbcSignal* s = m != nullptr ? find_signal(*m, key.second) : nullptr;
     if (s == nullptr) {
-      problems.push_back("VAL_ " + std::to_string(key.first) + " " + key.second + ": no such signal");
+      problems.push_back("VAL_ " + std::to_string(key.first) + " " + key.second +
+                         ": no such signal");
       continue;
     }
     if (s->length < 1 || s->length > 32) continue;  // reported elsewhere
     const int64_t lo = s->is_signed ? -(int64_t{1} << (s->length - 1)) : 0;
-    const int64_t hi = s->is_signed ? (int64_t{1} << (s->length - 1)) - 1 : (int64_t{1} << s->length) - 1;
+    const int64_t hi =
+        s->is_signed ? (int64_t{1} << (s->length - 1)) - 1 : (int64_t{1} << s->length) - 1;
     for (const auto& [raw, label] : table) {
       if (raw < lo || raw > hi)
-        problems.push_back(m->name + "." + s->name + ": VAL_ " + std::to_string(raw) + " outside the raw range");
-      if (label.empty()) problems.push_back(m->name + "." + s->name + ": VAL_ " + std::to_string(raw) + " unnamed");
+        problems.push_back(m->name + "." + s->name + ": VAL_ " + std::to_string(raw) +
+                           " outside the raw range");
+      if (label.empty())
+        problems.push_back(m->name + "." + s->name + ": VAL_ " + std::to_string(raw) + " unnamed");
     }
   }
   report(problems);
@@ -618,17 +638,20 @@ TEST(DbcContract, EveryMessageAndSignalHasAComment) {
     for (const auto& s : m.signals) {
       const auto sc = dbc.signal_comments.find({m.id, s.name});
       if (sc == dbc.signal_comments.end())
-        problems.push_back(m.name + "." + s.name + ": no CM_ SG_ " + std::to_string(m.id) + " " + s.name);
+        problems.push_back(m.name + "." + s.name + ": no CM_ SG_ " + std::to_string(m.id) + " " +
+                           s.name);
       else if (sc->second > 1)
         problems.push_back(m.name + "." + s.name + ": several CM_ SG_");
     }
   }
   for (const auto& [id, n] : dbc.message_comments)
-    if (find_message(dbc, id) == nullptr) problems.push_back("CM_ BO_ " + std::to_string(id) + ": no such message");
+    if (find_message(dbc, id) == nullptr)
+      problems.push_back("CM_ BO_ " + std::to_string(id) + ": no such message");
   for (const auto& [key, n] : dbc.signal_comments) {
     const DbcMessage* m = find_message(dbc, key.first);
     if (m == nullptr || find_signal(*m, key.second) == nullptr)
-      problems.push_back("CM_ SG_ " + std::to_string(key.first) + " " + key.second + ": no such signal");
+      problems.push_back("CM_ SG_ " + std::to_string(key.first) + " " + key.second +
+                         ": no such signal");
   }
   const std::set<std::string> nodes(dbc.nodes.begin(), dbc.nodes.end());
   for (const auto& n : dbc.node_comments)
@@ -656,23 +679,31 @@ TEST(DbcContract, NodesAreExactlyTheTransmittersAndReceiversUsed) {
   for (const auto& n : referenced)
     if (listed.count(n) == 0) problems.push_back("node " + n + " is used but not in BU_");
   for (const auto& n : listed)
-    if (used.count(n) == 0) problems.push_back("BU_ lists " + n + ", which sends and receives nothing");
+    if (used.count(n) == 0)
+      problems.push_back("BU_ lists " + n + ", which sends and receives nothing");
   report(problems);
 }
 
 TEST(DbcContract, PassesCantoolsStrictRules) {
-  if (dbc.bs_count != 1) problems.push_back("expected one BS_: line, found " + std::to_string(dbc.bs_count));
+  if (dbc.bs_count != 1)
+    problems.push_back("expected one BS_: line, found " + std::to_string(dbc.bs_count));
   if (!dbc.bs_body.empty()) problems.push_back("BS_: is not empty: '" + dbc.bs_body + "'");
   for (const auto& n : dbc.nodes)
-    if (!valid_name(n)) problems.push_back("node name '" + n + "' is not a valid DBC name of <= 32 characters");
+    if (!valid_name(n))
+      problems.push_back("node name '" + n + "' is not a valid DBC name of <= 32 characters");
   for (const auto& m : dbc.messages) {
-    if (!valid_name(m.name)) problems.push_back("message name '" + m.name + "' is not a valid DBC name of <= 32 characters");
-    if (m.dlc < 0 || m.dlc > 8) problems.push_back(m.name + ": DLC " + std::to_string(m.dlc) + " beyond 8 bytes");
-    if (m.id > 0x7FF) problems.push_back(m.name + ": id " + std::to_string(m.id) + " is not an 11-bit identifier");
+    if (!valid_name(m.name))
+      problems.push_back("message name '" + m.name +
+                         "' is not a valid DBC name of <= 32 characters");
+    if (m.dlc < 0 || m.dlc > 8)
+      problems.push_back(m.name + ": DLC " + std::to_string(m.dlc) + " beyond 8 bytes");
+    if (m.id > 0x7FF)
+      problems.push_back(m.name + ": id " + std::to_string(m.id) + " is not an 11-bit identifier");
     std::map<int, std::string> owner;  // bit -> signal
     for (const auto& s : m.signals) {
       if (!valid_name(s.name))
-        problems.push_back(m.name + ": signal name '" + s.name + "' is not a valid DBC name of <= 32 characters");
+        problems.push_back(m.name + ": signal name '" + s.name +
+                           "' is not a valid DBC name of <= 32 characters");
       if (s.length < 1 || s.length > 64) {
         problems.push_back(m.name + "." + s.name + ": length " + std::to_string(s.length));
         continue;
@@ -683,17 +714,21 @@ TEST(DbcContract, PassesCantoolsStrictRules) {
       bool beyond_dlc = false;
       for (int b : bits) {
         if (b >= m.dlc * 8 && b < 64 && !beyond_dlc) {
-          problems.push_back(m.name + "." + s.name + ": bit " + std::to_string(b) + " beyond the DLC");
+          problems.push_back(m.name + "." + s.name + ": bit " + std::to_string(b) +
+                             " beyond the DLC");
           beyond_dlc = true;
         }
         const auto [it, fresh] = owner.emplace(b, s.name);
         if (!fresh)
-          problems.push_back(m.name + ": " + s.name + " overlaps " + it->second + " at bit " + std::to_string(b));
+          problems.push_back(m.name + ": " + s.name + " overlaps " + it->second + " at bit " +
+                             std::to_string(b));
       }
       for (const auto& r : s.receivers)
-        if (!valid_name(r)) problems.push_back(m.name + "." + s.name + ": receiver '" + r + "' is not a valid name");
+        if (!valid_name(r))
+          problems.push_back(m.name + "." + s.name + ": receiver '" + r + "' is not a valid name");
     }
-    if (!valid_name(m.transmitter)) problems.push_back(m.name + ": transmitter '" + m.transmitter + "' is not a valid name");
+    if (!valid_name(m.transmitter))
+      problems.push_back(m.name + ": transmitter '" + m.transmitter + "' is not a valid name");
   }
   report(problems);
 }

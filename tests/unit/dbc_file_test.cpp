@@ -56,7 +56,9 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 const std::string kHead = "BU_: A\n\nBO_ 100 M: 8 A\n";
 
@@ -146,44 +148,79 @@ TEST(DbcFile, WarnsOncePerMessageAndDecodesTheRest) {
     const char* text;
     const char* warning;
   } cases[] = {
-      {" SG_ S m1 : 0|8@1+ (1,0) [0|1] \"\" A\n", "t.dbc:4: message M (0x064): signal S is multiplexed (m1) but the message has no multiplexor (M)"},
-      {" SG_ S : 60|8@1+ (1,0) [0|1] \"\" A\n", "t.dbc:4: message M (0x064): signal S: bits 60|8@1 lie outside the message's 8 bytes"},
-      {" SG_ S : 0|8@1+ (x,0) [0|1] \"\" A\n", "t.dbc:4: message M (0x064): signal S: cannot read it (factor 'x' is not a decimal number)"},
-      {" SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ S : 8|8@1+ (1,0) [0|1] \"\" A\n", "t.dbc:5: message M (0x064): signal S is defined twice"},
-      {" SG_ S : 0|8@1 (1,0) [0|1] \"\" A\n", "t.dbc:4: message M (0x064): signal S: cannot read it (byte order and sign '1': expected 1+, 1-, 0+ or 0-)"},
-      {" SG_ S : 0|65@1+ (1,0) [0|1] \"\" A\n", "t.dbc:4: message M (0x064): signal S: cannot read it (length '65': expected 1..64 bits)"},
-      {" SG_ S : 0|16@1+ (1,0) [0|1] \"\" A\nSIG_VALTYPE_ 100 S : 1;\n", "t.dbc:5: message M (0x064): signal S is a float (SIG_VALTYPE_ 1) of 16 bits, not 32"},
-      {" SG_ S M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ T M : 8|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1 : 16|8@1+ (1,0) [0|1] \"\" A\n", "several multiplexors (M)"},
-      {" SG_ S M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1 : 16|8@1+ (1,0) [0|1] \"\" A\nSG_MUL_VAL_ 100 U T 1-1;\n", "t.dbc:6: message M (0x064): SG_MUL_VAL_: T is not a multiplexor"},
-      {" SG_ S m2M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1 : 16|8@1+ (1,0) [0|1] \"\" A\nSG_MUL_VAL_ 100 U S 1-1;\nSG_MUL_VAL_ 100 S U 2-2;\n", "U is not a multiplexor"},
-      {" SG_ S m2M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1M : 16|8@1+ (1,0) [0|1] \"\" A\nSG_MUL_VAL_ 100 U S 1-1;\nSG_MUL_VAL_ 100 S U 2-2;\n", "form a loop"},
+      {" SG_ S m1 : 0|8@1+ (1,0) [0|1] \"\" A\n",
+       "t.dbc:4: message M (0x064): signal S is multiplexed (m1) but the message has no "
+       "multiplexor (M)"},
+      {" SG_ S : 60|8@1+ (1,0) [0|1] \"\" A\n",
+       "t.dbc:4: message M (0x064): signal S: bits 60|8@1 lie outside the message's 8 bytes"},
+      {" SG_ S : 0|8@1+ (x,0) [0|1] \"\" A\n",
+       "t.dbc:4: message M (0x064): signal S: cannot read it (factor 'x' is not a decimal number)"},
+      {" SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ S : 8|8@1+ (1,0) [0|1] \"\" A\n",
+       "t.dbc:5: message M (0x064): signal S is defined twice"},
+      {" SG_ S : 0|8@1 (1,0) [0|1] \"\" A\n",
+       "t.dbc:4: message M (0x064): signal S: cannot read it (byte order and sign '1': expected "
+       "1+, 1-, 0+ or 0-)"},
+      {" SG_ S : 0|65@1+ (1,0) [0|1] \"\" A\n",
+       "t.dbc:4: message M (0x064): signal S: cannot read it (length '65': expected 1..64 bits)"},
+      {" SG_ S : 0|16@1+ (1,0) [0|1] \"\" A\nSIG_VALTYPE_ 100 S : 1;\n",
+       "t.dbc:5: message M (0x064): signal S is a float (SIG_VALTYPE_ 1) of 16 bits, not 32"},
+      {" SG_ S M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ T M : 8|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1 : "
+       "16|8@1+ (1,0) [0|1] \"\" A\n",
+       "several multiplexors (M)"},
+      {" SG_ S M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1 : 16|8@1+ (1,0) [0|1] \"\" A\nSG_MUL_VAL_ "
+       "100 U T 1-1;\n",
+       "t.dbc:6: message M (0x064): SG_MUL_VAL_: T is not a multiplexor"},
+      {" SG_ S m2M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1 : 16|8@1+ (1,0) [0|1] \"\" "
+       "A\nSG_MUL_VAL_ 100 U S 1-1;\nSG_MUL_VAL_ 100 S U 2-2;\n",
+       "U is not a multiplexor"},
+      {" SG_ S m2M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1M : 16|8@1+ (1,0) [0|1] \"\" "
+       "A\nSG_MUL_VAL_ 100 U S 1-1;\nSG_MUL_VAL_ 100 S U 2-2;\n",
+       "form a loop"},
       {"\nBO_ 100 N: 8 A\n", "message M (0x064): identifier 100 is defined twice (lines 3 and 5)"},
-      {" SG_ S : 0|8@1+ (1,0) [zz|1] \"\" A\n", "t.dbc:4: message M (0x064): signal S: cannot read it (minimum 'zz' is not a decimal number)"},
-      {" SG_ S : 0|8@1+ (1,0) [0|yy] \"\" A\n", "t.dbc:4: message M (0x064): signal S: cannot read it (maximum 'yy' is not a decimal number)"},
+      {" SG_ S : 0|8@1+ (1,0) [zz|1] \"\" A\n",
+       "t.dbc:4: message M (0x064): signal S: cannot read it (minimum 'zz' is not a decimal "
+       "number)"},
+      {" SG_ S : 0|8@1+ (1,0) [0|yy] \"\" A\n",
+       "t.dbc:4: message M (0x064): signal S: cannot read it (maximum 'yy' is not a decimal "
+       "number)"},
       // Names that are no DBC identifiers: a '.', a control byte and invalid UTF-8, a digit first.
-      {" SG_ B.C : 0|8@1+ (1,0) [0|1] \"\" A\n", "t.dbc:4: message M (0x064): signal B.C: the name is not a DBC identifier ([A-Za-z_][A-Za-z0-9_]*)"},
-      {" SG_ S\x01\xFF : 0|8@1+ (1,0) [0|1] \"\" A\n", "t.dbc:4: message M (0x064): signal S\\x01\\xFF: the name is not a DBC identifier"},
-      {" SG_ 1S : 0|8@1+ (1,0) [0|1] \"\" A\n", "t.dbc:4: message M (0x064): signal 1S: the name is not a DBC identifier"},
+      {" SG_ B.C : 0|8@1+ (1,0) [0|1] \"\" A\n",
+       "t.dbc:4: message M (0x064): signal B.C: the name is not a DBC identifier "
+       "([A-Za-z_][A-Za-z0-9_]*)"},
+      {" SG_ S\x01\xFF : 0|8@1+ (1,0) [0|1] \"\" A\n",
+       "t.dbc:4: message M (0x064): signal S\\x01\\xFF: the name is not a DBC identifier"},
+      {" SG_ 1S : 0|8@1+ (1,0) [0|1] \"\" A\n",
+       "t.dbc:4: message M (0x064): signal 1S: the name is not a DBC identifier"},
   };
   for (const auto& c : cases) {
-    const std::string text = kHead + c.text + "BO_ 200 Good: 1 A\n SG_ G : 0|8@1+ (1,0) [0|1] \"\" A\n";
+    const std::string text =
+        kHead + c.text + "BO_ 200 Good: 1 A\n SG_ G : 0|8@1+ (1,0) [0|1] \"\" A\n";
     const DbcFile dbc = parse_dbc(text, "t.dbc");
-    CHECK_TEXT(dbc.warnings.size() == 1 || std::string(c.text).find("N: 8") != std::string::npos, c.text);
+    CHECK_TEXT(dbc.warnings.size() == 1 || std::string(c.text).find("N: 8") != std::string::npos,
+               c.text);
     CHECK_TEXT(!dbc.warnings.empty() && contains(dbc.warnings.front(), c.warning),
                (dbc.warnings.empty() ? std::string("no warning") : dbc.warnings.front()).c_str());
-    CHECK_TEXT(contains(dbc.warnings.front(), "its frames are listed, not decoded"), dbc.warnings.front().c_str());
+    CHECK_TEXT(contains(dbc.warnings.front(), "its frames are listed, not decoded"),
+               dbc.warnings.front().c_str());
     CHECK(!dbc.find(100, false)->decoded());
     CHECK(dbc.find("Good")->decoded());  // the rest of the file is decoded
   }
   // Messages beyond CAN: an ID over 11 bits without the extended flag, more than 64 bytes.
   DbcFile dbc = parse_dbc("BO_ 2048 M: 8 A\nBO_ 100 N: 65 A\n", "t.dbc");
   LONGS_EQUAL(2, dbc.warnings.size());
-  CHECK(contains(dbc.warnings[0], "t.dbc:1: message M (0x800): identifier 2048 is a standard ID (bit 31 clear) above 2047"));
+  CHECK(contains(
+      dbc.warnings[0],
+      "t.dbc:1: message M (0x800): identifier 2048 is a standard ID (bit 31 clear) above 2047"));
   CHECK(contains(dbc.warnings[1], "t.dbc:2: message N (0x064): 65 bytes, more than CAN FD's 64"));
   // A BO_ it cannot read is skipped with its signals; an SG_ outside a BO_ too.
-  dbc = parse_dbc("BO_ 100 M 8 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\nBU_: A\n SG_ T : 0|8@1+ (1,0) [0|1] \"\" A\n", "t.dbc");
+  dbc = parse_dbc(
+      "BO_ 100 M 8 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\nBU_: A\n SG_ T : 0|8@1+ (1,0) [0|1] \"\" "
+      "A\n",
+      "t.dbc");
   LONGS_EQUAL(2, dbc.warnings.size());
-  CHECK(contains(dbc.warnings[0], "t.dbc:1: cannot read the message (expected ':' after the message name, got '8'); it and its signals are skipped"));
+  CHECK(contains(dbc.warnings[0],
+                 "t.dbc:1: cannot read the message (expected ':' after the message name, got '8'); "
+                 "it and its signals are skipped"));
   CHECK(contains(dbc.warnings[1], "t.dbc:4: SG_ outside a BO_ message; skipped"));
   LONGS_EQUAL(0, dbc.messages.size());
 }
@@ -199,8 +236,8 @@ TEST(DbcFile, RefusesOnlyWhatSpoilsTheWholeFile) {
 // both in one pass.
 TEST(DbcFile, ReadsAnyLineLengthAndAnUnterminatedStringInOnePass) {
   const std::string long_name(30000, 'S');
-  DbcFile dbc = parse_dbc("BO_ 288 M: 8 " + long_name + "\n SG_ A : 0|8@1+ (1,0) [0|1] \"" + long_name + "\" " +
-                              long_name + "," + long_name + "\n",
+  DbcFile dbc = parse_dbc("BO_ 288 M: 8 " + long_name + "\n SG_ A : 0|8@1+ (1,0) [0|1] \"" +
+                              long_name + "\" " + long_name + "," + long_name + "\n",
                           "t.dbc");
   LONGS_EQUAL(1, dbc.messages.size());
   STRCMP_EQUAL(long_name.c_str(), dbc.messages[0].signals.at(0).unit.c_str());
@@ -232,12 +269,13 @@ TEST(DbcFile, SignalListsMayHoldBlankLinesAndComments) {
 
 TEST(DbcFile, SkipsVectorsIndependentSignalsPseudoMessages) {
   for (const char* id : {"3221225472", "1073741824"}) {  // 0xC0000000 and 0x40000000
-    const DbcFile dbc = parse_dbc(std::string("BO_ ") + id + " VECTOR__INDEPENDENT_SIG_MSG: 0 Vector__XXX\n" +
-                                      " SG_ Loose : 0|8@1+ (1,0) [0|0] \"\" Vector__XXX\n"
-                                      "\n"
-                                      " SG_ Other : 8|8@1+ (1,0) [0|0] \"\" Vector__XXX\n"
-                                      "BO_ 100 M: 1 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n",
-                                  "t.dbc");
+    const DbcFile dbc =
+        parse_dbc(std::string("BO_ ") + id + " VECTOR__INDEPENDENT_SIG_MSG: 0 Vector__XXX\n" +
+                      " SG_ Loose : 0|8@1+ (1,0) [0|0] \"\" Vector__XXX\n"
+                      "\n"
+                      " SG_ Other : 8|8@1+ (1,0) [0|0] \"\" Vector__XXX\n"
+                      "BO_ 100 M: 1 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n",
+                  "t.dbc");
     LONGS_EQUAL(1, dbc.messages.size());
     LONGS_EQUAL(0, dbc.warnings.size());
     STRCMP_EQUAL("M", dbc.messages[0].name.c_str());
@@ -256,8 +294,10 @@ TEST(DbcFile, ReadsValueTypesMultiplexingValueTablesAndAttributes) {
       "BO_ 101 Plain: 8 A\n"
       " SG_ Sel M : 0|8@1+ (1,0) [0|0] \"\" A\n"
       " SG_ Low m0 : 8|8@1- (1,0) [0|0] \"\" A\n"
-      "BA_DEF_ BO_ \"VFrameFormat\" ENUM \"StandardCAN\",\"ExtendedCAN\",\"reserved\",\"J1939PG\",\"reserved\","
-      "\"reserved\",\"reserved\",\"reserved\",\"reserved\",\"reserved\",\"reserved\",\"reserved\",\"reserved\","
+      "BA_DEF_ BO_ \"VFrameFormat\" ENUM "
+      "\"StandardCAN\",\"ExtendedCAN\",\"reserved\",\"J1939PG\",\"reserved\","
+      "\"reserved\",\"reserved\",\"reserved\",\"reserved\",\"reserved\",\"reserved\",\"reserved\","
+      "\"reserved\","
       "\"reserved\",\"StandardCAN_FD\",\"ExtendedCAN_FD\";\n"
       "BA_DEF_DEF_ \"VFrameFormat\" \"StandardCAN\";\n"
       "BA_ \"VFrameFormat\" BO_ 100 14;\n"
@@ -300,20 +340,25 @@ TEST(DbcFile, ReadsValueTypesMultiplexingValueTablesAndAttributes) {
 TEST(DbcFile, KingpinE2eAppliesToMarkedMessagesOnly) {
   const std::string e2e_signals =
       " SG_ Counter : 48|4@1+ (1,0) [0|15] \"\" A\n SG_ CRC : 56|8@1+ (1,0) [0|255] \"\" A\n";
-  const std::string body = "BO_ 288 Sensor: 8 A\n" + e2e_signals + "BO_ 1000 Other: 8 A\n" + e2e_signals;
+  const std::string body =
+      "BO_ 288 Sensor: 8 A\n" + e2e_signals + "BO_ 1000 Other: 8 A\n" + e2e_signals;
   DbcFile dbc = parse_dbc(body, "t.dbc");
   CHECK(dbc.find("Sensor")->e2e);  // kingpin's ID 0x120, kingpin's layout
   CHECK_FALSE(dbc.find("Other")->e2e);
-  dbc = parse_dbc(body + "BA_DEF_ BO_ \"KingpinE2E\" INT 0 1;\nBA_DEF_DEF_ \"KingpinE2E\" 0;\nBA_ \"KingpinE2E\" BO_ 1000 1;\n",
+  dbc = parse_dbc(body +
+                      "BA_DEF_ BO_ \"KingpinE2E\" INT 0 1;\nBA_DEF_DEF_ \"KingpinE2E\" 0;\nBA_ "
+                      "\"KingpinE2E\" BO_ 1000 1;\n",
                   "t.dbc");
   CHECK_FALSE(dbc.find("Sensor")->e2e);  // the attribute decides
   CHECK(dbc.find("Other")->e2e);
-  dbc = parse_dbc("BO_ 1000 Other: 8 A\n SG_ CRC : 0|8@1+ (1,0) [0|255] \"\" A\n"
-                  "BA_DEF_ BO_ \"KingpinE2E\" INT 0 1;\nBA_ \"KingpinE2E\" BO_ 1000 1;\n",
-                  "t.dbc");
+  dbc = parse_dbc(
+      "BO_ 1000 Other: 8 A\n SG_ CRC : 0|8@1+ (1,0) [0|255] \"\" A\n"
+      "BA_DEF_ BO_ \"KingpinE2E\" INT 0 1;\nBA_ \"KingpinE2E\" BO_ 1000 1;\n",
+      "t.dbc");
   CHECK_FALSE(dbc.find("Other")->e2e);
   LONGS_EQUAL(1, dbc.warnings.size());
-  CHECK(contains(dbc.warnings[0], "t.dbc:1: message Other is marked KingpinE2E but has no Counter at 48|4"));
+  CHECK(contains(dbc.warnings[0],
+                 "t.dbc:1: message Other is marked KingpinE2E but has no Counter at 48|4"));
 }
 
 TEST(DbcFile, TheProjectDbcMarksEveryKingpinMessageForE2eAndWarnsNothing) {
@@ -335,7 +380,8 @@ TEST(DbcFile, OnlyTheAttributesKingpinDecodesBySpoilAMessage) {
   // VFrameFormat without its value: M is not decoded.
   dbc = parse_dbc(m + "BA_ \"VFrameFormat\" BO_ 100 ;\n", "t.dbc");
   CHECK_FALSE(dbc.find("M")->decoded());
-  CHECK(contains(dbc.warnings.at(0), "t.dbc:3: message M (0x064): BA_: expected the attribute's value"));
+  CHECK(contains(dbc.warnings.at(0),
+                 "t.dbc:3: message M (0x064): BA_: expected the attribute's value"));
   // Without a BA_DEF_, VFrameFormat 14 is Vector's StandardCAN_FD.
   dbc = parse_dbc(m + "BA_ \"VFrameFormat\" BO_ 100 14;\n", "t.dbc");
   CHECK(dbc.find("M")->fd);
@@ -344,8 +390,9 @@ TEST(DbcFile, OnlyTheAttributesKingpinDecodesBySpoilAMessage) {
 }
 
 TEST(DbcFile, WarningsShowNoControlCharactersAndStayShort) {
-  const DbcFile dbc = parse_dbc("BO_ 100 M\x01" + std::string(500, 'x') + ": 8 A\n SG_ S : 60|8@1+ (1,0) [0|1] \"\" A\n",
-                                "t.dbc");
+  const DbcFile dbc = parse_dbc(
+      "BO_ 100 M\x01" + std::string(500, 'x') + ": 8 A\n SG_ S : 60|8@1+ (1,0) [0|1] \"\" A\n",
+      "t.dbc");
   LONGS_EQUAL(1, dbc.warnings.size());
   const std::string& w = dbc.warnings[0];
   CHECK_TEXT(contains(w, "t.dbc:1: message M\\x01xxx"), w.c_str());
@@ -362,34 +409,41 @@ TEST(DbcFile, VFrameFormatMayBeAnIntegerAttribute) {
       "BO_ 2147483650 Ext: 8 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n"
       "BO_ 3 Plain: 8 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n";
   for (const char* type : {"INT 0 15", "HEX 0 15"}) {
-    const DbcFile dbc = parse_dbc(messages + "BA_DEF_ BO_ \"VFrameFormat\" " + type +
-                                      ";\nBA_DEF_DEF_ \"VFrameFormat\" 0;\n"
-                                      "BA_ \"VFrameFormat\" BO_ 1 14;\nBA_ \"VFrameFormat\" BO_ 2147483650 15;\n",
-                                  "t.dbc");
+    const DbcFile dbc =
+        parse_dbc(messages + "BA_DEF_ BO_ \"VFrameFormat\" " + type +
+                      ";\nBA_DEF_DEF_ \"VFrameFormat\" 0;\n"
+                      "BA_ \"VFrameFormat\" BO_ 1 14;\nBA_ \"VFrameFormat\" BO_ 2147483650 15;\n",
+                  "t.dbc");
     LONGS_EQUAL(0, dbc.warnings.size());
     CHECK_TEXT(dbc.find("Std")->fd, type);
     CHECK_TEXT(dbc.find("Ext")->fd, type);
     CHECK_FALSE(dbc.find("Plain")->fd);  // the default, 0: StandardCAN
   }
   // An ENUM whose label 14 is not a CAN FD format: not FD.
-  const DbcFile dbc = parse_dbc(messages +
-                                    "BA_DEF_ BO_ \"VFrameFormat\" ENUM \"a\",\"b\",\"c\",\"d\",\"e\",\"f\",\"g\",\"h\",\"i\","
-                                    "\"j\",\"k\",\"l\",\"m\",\"n\",\"Fourteen\",\"Fifteen\";\n"
-                                    "BA_ \"VFrameFormat\" BO_ 1 14;\n",
-                                "t.dbc");
+  const DbcFile dbc = parse_dbc(
+      messages +
+          "BA_DEF_ BO_ \"VFrameFormat\" ENUM \"a\",\"b\",\"c\",\"d\",\"e\",\"f\",\"g\",\"h\",\"i\","
+          "\"j\",\"k\",\"l\",\"m\",\"n\",\"Fourteen\",\"Fifteen\";\n"
+          "BA_ \"VFrameFormat\" BO_ 1 14;\n",
+      "t.dbc");
   CHECK_FALSE(dbc.find("Std")->fd);
 }
 
 // A message name that is no DBC identifier (a '.', a NUL) is warned about
 // once and the message listed, not decoded.
 TEST(DbcFile, MessageNamesMustBeDbcIdentifiers) {
-  const std::string text = std::string("BO_ 4 A.B: 8 X\n SG_ C : 0|8@1+ (1,0) [0|0] \"\" X\nBO_ 5 N") + '\0' +
-                           "ul: 8 X\n SG_ C : 0|8@1+ (1,0) [0|0] \"\" X\n"
-                           "BO_ 6 Fine_1: 8 X\n SG_ C : 0|8@1+ (1,0) [0|0] \"\" X\n";
+  const std::string text =
+      std::string("BO_ 4 A.B: 8 X\n SG_ C : 0|8@1+ (1,0) [0|0] \"\" X\nBO_ 5 N") + '\0' +
+      "ul: 8 X\n SG_ C : 0|8@1+ (1,0) [0|0] \"\" X\n"
+      "BO_ 6 Fine_1: 8 X\n SG_ C : 0|8@1+ (1,0) [0|0] \"\" X\n";
   const DbcFile dbc = parse_dbc(text, "t.dbc");
   LONGS_EQUAL(2, dbc.warnings.size());
-  CHECK_TEXT(contains(dbc.warnings[0], "t.dbc:1: message A.B (0x004): its name is not a DBC identifier"), dbc.warnings[0].c_str());
-  CHECK_TEXT(contains(dbc.warnings[1], "t.dbc:3: message N\\x00ul (0x005): its name is not a DBC identifier"), dbc.warnings[1].c_str());
+  CHECK_TEXT(
+      contains(dbc.warnings[0], "t.dbc:1: message A.B (0x004): its name is not a DBC identifier"),
+      dbc.warnings[0].c_str());
+  CHECK_TEXT(contains(dbc.warnings[1],
+                      "t.dbc:3: message N\\x00ul (0x005): its name is not a DBC identifier"),
+             dbc.warnings[1].c_str());
   CHECK_FALSE(dbc.find(4, false)->decoded());
   CHECK_FALSE(dbc.find(5, false)->decoded());
   CHECK(dbc.find(6, false)->decoded());
@@ -398,12 +452,18 @@ TEST(DbcFile, MessageNamesMustBeDbcIdentifiers) {
 // [min|max] upside down: canmatrix and cantools accept it, so a warning
 // naming the line, and the message decoded all the same.
 TEST(DbcFile, ARangeUpsideDownIsWarnedAndDecoded) {
-  const DbcFile dbc = parse_dbc(kHead + " SG_ S : 0|8@1- (1,0) [10|-10] \"\" A\n SG_ T : 8|8@1+ (1,0) [0|0] \"\" A\n"
-                                        " SG_ U : 16|8@1+ (0.1,0) [1.5|1.50] \"\" A\n SG_ V : 24|8@1+ (1,0) [1E2|99.5] \"\" A\n",
-                                "t.dbc");
+  const DbcFile dbc = parse_dbc(
+      kHead +
+          " SG_ S : 0|8@1- (1,0) [10|-10] \"\" A\n SG_ T : 8|8@1+ (1,0) [0|0] \"\" A\n"
+          " SG_ U : 16|8@1+ (0.1,0) [1.5|1.50] \"\" A\n SG_ V : 24|8@1+ (1,0) [1E2|99.5] \"\" A\n",
+      "t.dbc");
   LONGS_EQUAL(2, dbc.warnings.size());
-  STRCMP_EQUAL("t.dbc:4: signal S of message M: minimum 10 is above maximum -10; decoded all the same", dbc.warnings[0].c_str());
-  STRCMP_EQUAL("t.dbc:7: signal V of message M: minimum 1E2 is above maximum 99.5; decoded all the same", dbc.warnings[1].c_str());
+  STRCMP_EQUAL(
+      "t.dbc:4: signal S of message M: minimum 10 is above maximum -10; decoded all the same",
+      dbc.warnings[0].c_str());
+  STRCMP_EQUAL(
+      "t.dbc:7: signal V of message M: minimum 1E2 is above maximum 99.5; decoded all the same",
+      dbc.warnings[1].c_str());
   CHECK(dbc.find("M")->decoded());
   LONGS_EQUAL(4, dbc.find("M")->signals.size());
 }
@@ -411,8 +471,10 @@ TEST(DbcFile, ARangeUpsideDownIsWarnedAndDecoded) {
 // A node list over several lines (opendbc's tesla_can.dbc: "BU_:" then one
 // node per line) is one BU_ statement, not lines of unknown statements.
 TEST(DbcFile, ANodeListMayRunOverSeveralLines) {
-  DbcFile dbc = parse_dbc("VERSION \"\"\n\nBU_:\nNEO\nMCU GTW\n  EPAS\n\nBO_ 100 M: 8 NEO\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" MCU\n",
-                          "t.dbc");
+  DbcFile dbc = parse_dbc(
+      "VERSION \"\"\n\nBU_:\nNEO\nMCU GTW\n  EPAS\n\nBO_ 100 M: 8 NEO\n SG_ S : 0|8@1+ (1,0) [0|1] "
+      "\"\" MCU\n",
+      "t.dbc");
   LONGS_EQUAL(0, dbc.warnings.size());
   LONGS_EQUAL(1, dbc.messages.size());
   LONGS_EQUAL(1, dbc.messages[0].signals.size());
@@ -424,8 +486,9 @@ TEST(DbcFile, ANodeListMayRunOverSeveralLines) {
   // too, and the warning says so.
   dbc = parse_dbc("BU_: A\nFOO_ \"x\n\ny\" 1,\n 2, 3\n\nBO_ 100 M: 8 A\n", "t.dbc");
   LONGS_EQUAL(1, dbc.warnings.size());
-  STRCMP_EQUAL("t.dbc:2: 'FOO_' is no DBC statement; lines 2..5 are skipped, up to the next DBC statement",
-               dbc.warnings[0].c_str());
+  STRCMP_EQUAL(
+      "t.dbc:2: 'FOO_' is no DBC statement; lines 2..5 are skipped, up to the next DBC statement",
+      dbc.warnings[0].c_str());
 }
 
 // Issue 17, item 10: what a warning says is what the reader checked. The
@@ -437,7 +500,8 @@ namespace {
 // The one warning of a file of kHead, then `lines`; "" when there is none.
 std::string only_warning(const std::string& lines) {
   const DbcFile dbc = parse_dbc(kHead + lines, "t.dbc");
-  if (dbc.warnings.size() > 1) return "more than one warning: " + dbc.warnings[0] + " | " + dbc.warnings[1];
+  if (dbc.warnings.size() > 1)
+    return "more than one warning: " + dbc.warnings[0] + " | " + dbc.warnings[1];
   return dbc.warnings.empty() ? "" : dbc.warnings[0];
 }
 
@@ -453,13 +517,17 @@ TEST(DbcFile, ANumberRefusedForItsSizeSaysWhichLimitItBroke) {
   const std::string d1001 = "0." + std::string(1000, '0') + "1";
   STRCMP_EQUAL("", only_warning(signal_with_factor(d1000)).c_str());
   std::string w = only_warning(signal_with_factor(d1001));
-  CHECK_TEXT(contains(w, "t.dbc:4: message M (0x064): signal S: cannot read it (factor '0.000"), w.c_str());
-  CHECK_TEXT(contains(w, "...' needs 1001 decimals; a DBC number may have at most 1000)"), w.c_str());
+  CHECK_TEXT(contains(w, "t.dbc:4: message M (0x064): signal S: cannot read it (factor '0.000"),
+             w.c_str());
+  CHECK_TEXT(contains(w, "...' needs 1001 decimals; a DBC number may have at most 1000)"),
+             w.c_str());
   CHECK_TEXT(!contains(w, "not a decimal number"), w.c_str());
   CHECK_TEXT(w.size() < 300, w.c_str());  // the 1003 characters are cut
   // Decimals an exponent asks for count alike: 1.5e-1000 is 15 x 10^-1001.
   w = only_warning(" SG_ S : 0|8@1+ (1,1.5e-1000) [0|1] \"\" A\n");
-  CHECK_TEXT(contains(w, "offset '1.5e-1000' needs 1001 decimals; a DBC number may have at most 1000"), w.c_str());
+  CHECK_TEXT(
+      contains(w, "offset '1.5e-1000' needs 1001 decimals; a DBC number may have at most 1000"),
+      w.c_str());
   // An exponent past 1000 either way.
   w = only_warning(signal_with_factor("1e-1001"));
   CHECK_TEXT(contains(w, "factor '1e-1001' has an exponent beyond -1000..1000"), w.c_str());
@@ -480,29 +548,41 @@ TEST(DbcFile, ASignalsLengthAndStartBitStateTheRangeTheyAccept) {
   CHECK_TEXT(contains(w, "signal S: cannot read it (length '65': expected 1..64 bits)"), w.c_str());
   // 1 and 64 are read, so is 64 with leading zeros.
   for (const char* length : {"1", "64", "0064"})
-    STRCMP_EQUAL("", only_warning(std::string(" SG_ S : 0|") + length + "@1+ (1,0) [0|1] \"\" A\n").c_str());
+    STRCMP_EQUAL(
+        "", only_warning(std::string(" SG_ S : 0|") + length + "@1+ (1,0) [0|1] \"\" A\n").c_str());
   // A CAN FD message of 64 bytes: start bits 0..511, and still 64 bits at most.
   const std::string fd = "BU_: A\nBO_ 100 F: 64 A\n";
-  DbcFile dbc = parse_dbc(fd + " SG_ Last : 511|1@1+ (1,0) [0|1] \"\" A\n SG_ Wide : 448|64@1+ (1,0) [0|1] \"\" A\n"
-                               " SG_ Lead : 00005|8@1+ (1,0) [0|1] \"\" A\n",
-                          "t.dbc");
+  DbcFile dbc = parse_dbc(
+      fd + " SG_ Last : 511|1@1+ (1,0) [0|1] \"\" A\n SG_ Wide : 448|64@1+ (1,0) [0|1] \"\" A\n"
+           " SG_ Lead : 00005|8@1+ (1,0) [0|1] \"\" A\n",
+      "t.dbc");
   LONGS_EQUAL(0, dbc.warnings.size());
   CHECK(dbc.find("F")->decoded());
   LONGS_EQUAL(5, dbc.find("F")->find("Lead")->start);
   dbc = parse_dbc(fd + " SG_ S : 512|1@1+ (1,0) [0|1] \"\" A\n", "t.dbc");
-  CHECK_TEXT(contains(dbc.warnings.at(0), "signal S: cannot read it (start bit '512': expected 0..511"), dbc.warnings[0].c_str());
+  CHECK_TEXT(
+      contains(dbc.warnings.at(0), "signal S: cannot read it (start bit '512': expected 0..511"),
+      dbc.warnings[0].c_str());
   dbc = parse_dbc(fd + " SG_ S : 0|65@1+ (1,0) [0|1] \"\" A\n", "t.dbc");
-  CHECK_TEXT(contains(dbc.warnings.at(0), "(length '65': expected 1..64 bits)"), dbc.warnings[0].c_str());
+  CHECK_TEXT(contains(dbc.warnings.at(0), "(length '65': expected 1..64 bits)"),
+             dbc.warnings[0].c_str());
 }
 
 TEST(DbcFile, AMessagesLengthAndIdentifierSayWhatIsWrong) {
   // More than 64 bytes, however many: listed, not decoded, the same warning.
-  DbcFile dbc = parse_dbc("BO_ 100 M: 10000 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\nBO_ 101 N: 0065 A\n", "t.dbc");
+  DbcFile dbc = parse_dbc(
+      "BO_ 100 M: 10000 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\nBO_ 101 N: 0065 A\n", "t.dbc");
   LONGS_EQUAL(2, dbc.warnings.size());
-  CHECK_TEXT(contains(dbc.warnings[0], "t.dbc:1: message M (0x064): 10000 bytes, more than CAN FD's 64"), dbc.warnings[0].c_str());
-  CHECK_TEXT(contains(dbc.warnings[1], "t.dbc:3: message N (0x065): 65 bytes, more than CAN FD's 64"), dbc.warnings[1].c_str());
+  CHECK_TEXT(
+      contains(dbc.warnings[0], "t.dbc:1: message M (0x064): 10000 bytes, more than CAN FD's 64"),
+      dbc.warnings[0].c_str());
+  CHECK_TEXT(
+      contains(dbc.warnings[1], "t.dbc:3: message N (0x065): 65 bytes, more than CAN FD's 64"),
+      dbc.warnings[1].c_str());
   dbc = parse_dbc("BO_ 100 M: x8 A\n", "t.dbc");
-  CHECK_TEXT(contains(dbc.warnings.at(0), "t.dbc:1: cannot read the message (message length 'x8' is not a number of bytes (0..64))"),
+  CHECK_TEXT(contains(dbc.warnings.at(0),
+                      "t.dbc:1: cannot read the message (message length 'x8' is not a number of "
+                      "bytes (0..64))"),
              dbc.warnings[0].c_str());
   // An ID with leading zeros is the ID.
   dbc = parse_dbc("BO_ 00000000100 M: 8 A\n SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\n", "t.dbc");
@@ -511,30 +591,40 @@ TEST(DbcFile, AMessagesLengthAndIdentifierSayWhatIsWrong) {
   // 2048 is a 29-bit ID; what is wrong is the flag that says so.
   dbc = parse_dbc("BO_ 2048 M: 8 A\nBO_ 3758096384 N: 8 A\n", "t.dbc");
   LONGS_EQUAL(2, dbc.warnings.size());
-  CHECK_TEXT(contains(dbc.warnings[0], "identifier 2048 is a standard ID (bit 31 clear) above 2047, the largest of 11 bits; "
-                                       "an extended ID is written with bit 31 set, 2147483648 + ID"),
-             dbc.warnings[0].c_str());
-  CHECK_TEXT(contains(dbc.warnings[1], "identifier 3758096384 has bit 31 set (an extended ID) but 1610612736 does not fit in 29 bits"),
+  CHECK_TEXT(
+      contains(
+          dbc.warnings[0],
+          "identifier 2048 is a standard ID (bit 31 clear) above 2047, the largest of 11 bits; "
+          "an extended ID is written with bit 31 set, 2147483648 + ID"),
+      dbc.warnings[0].c_str());
+  CHECK_TEXT(contains(dbc.warnings[1],
+                      "identifier 3758096384 has bit 31 set (an extended ID) but 1610612736 does "
+                      "not fit in 29 bits"),
              dbc.warnings[1].c_str());
 }
 
 TEST(DbcFile, ValueTablesAndMultiplexingSayWhichRuleABadValueBreaks) {
   // VAL_: a 41-digit integer is an integer, too long for the reader.
-  std::string w = only_warning(" SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\nVAL_ 100 S " + std::string(41, '9') + " \"x\";\n");
+  std::string w = only_warning(" SG_ S : 0|8@1+ (1,0) [0|1] \"\" A\nVAL_ 100 S " +
+                               std::string(41, '9') + " \"x\";\n");
   CHECK_TEXT(contains(w, "' of signal S is not an integer of up to 40 digits"), w.c_str());
   // mN: a value of 20 digits.
   w = only_warning(" SG_ S m" + std::string(20, '1') + " : 0|8@1+ (1,0) [0|1] \"\" A\n");
   CHECK_TEXT(contains(w, "cannot read it (multiplexer indicator 'm1111"), w.c_str());
   CHECK_TEXT(contains(w, "': a value of more than 19 digits)"), w.c_str());
   w = only_warning(" SG_ S q : 0|8@1+ (1,0) [0|1] \"\" A\n");
-  CHECK_TEXT(contains(w, "cannot read it (multiplexer indicator 'q': expected M, mN or mNM)"), w.c_str());
+  CHECK_TEXT(contains(w, "cannot read it (multiplexer indicator 'q': expected M, mN or mNM)"),
+             w.c_str());
   // SG_MUL_VAL_: a range upside down is of the form LOW-HIGH; that it is
   // upside down is what is wrong.
-  const std::string mux = " SG_ S M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1 : 8|8@1+ (1,0) [0|1] \"\" A\n";
+  const std::string mux =
+      " SG_ S M : 0|8@1+ (1,0) [0|1] \"\" A\n SG_ U m1 : 8|8@1+ (1,0) [0|1] \"\" A\n";
   DbcFile dbc = parse_dbc(kHead + mux + "SG_MUL_VAL_ 100 U S 5-3;\n", "t.dbc");
-  CHECK_TEXT(contains(dbc.warnings.at(0), "value range '5-3': LOW is above HIGH"), dbc.warnings[0].c_str());
+  CHECK_TEXT(contains(dbc.warnings.at(0), "value range '5-3': LOW is above HIGH"),
+             dbc.warnings[0].c_str());
   dbc = parse_dbc(kHead + mux + "SG_MUL_VAL_ 100 U S 1-" + std::string(20, '1') + ";\n", "t.dbc");
-  CHECK_TEXT(contains(dbc.warnings.at(0), "': a value of more than 19 digits"), dbc.warnings[0].c_str());
+  CHECK_TEXT(contains(dbc.warnings.at(0), "': a value of more than 19 digits"),
+             dbc.warnings[0].c_str());
   dbc = parse_dbc(kHead + mux + "SG_MUL_VAL_ 100 U S 001-0001;\n", "t.dbc");  // leading zeros: 1-1
   LONGS_EQUAL(0, dbc.warnings.size());
   CHECK(dbc.find("M")->decoded());

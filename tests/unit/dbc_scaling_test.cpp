@@ -29,7 +29,8 @@ namespace {
 // of the chain first, the worst order for a placement pass.
 std::string multiplexor_chain(int n) {
   std::string dbc = "VERSION \"\"\nBU_: A\nBO_ 288 M: 8 A\n";
-  for (int k = n - 1; k >= 1; --k) dbc += " SG_ S" + std::to_string(k) + " m1M : 0|1@1+ (1,0) [0|1] \"\" A\n";
+  for (int k = n - 1; k >= 1; --k)
+    dbc += " SG_ S" + std::to_string(k) + " m1M : 0|1@1+ (1,0) [0|1] \"\" A\n";
   dbc += " SG_ S0 M : 0|1@1+ (1,0) [0|1] \"\" A\n";
   for (int k = 1; k < n; ++k)
     dbc += "SG_MUL_VAL_ 288 S" + std::to_string(k) + " S" + std::to_string(k - 1) + " 1-1;\n";
@@ -91,7 +92,8 @@ TEST(DbcScaling, SignalsAndValueTablesCostWorkLinearInTheirNumber) {
   const int n = 5000;
   std::string text = "VERSION \"\"\nBU_: A\nBO_ 288 M: 8 A\n";
   for (int k = 0; k < n; ++k)
-    text += " SG_ S" + std::to_string(k) + " : " + std::to_string(k % 64) + "|1@1+ (1,0) [0|1] \"\" A\n";
+    text += " SG_ S" + std::to_string(k) + " : " + std::to_string(k % 64) +
+            "|1@1+ (1,0) [0|1] \"\" A\n";
   for (int k = 0; k < n; ++k) text += "VAL_ 288 S" + std::to_string(k) + " 1 \"On\" 0 \"Off\" ;\n";
   signal_steps = 0;
   const DbcFile dbc = parse_dbc(text, "many.dbc");

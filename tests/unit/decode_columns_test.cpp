@@ -41,9 +41,11 @@ struct Rng {
   }
 };
 
-const char* const kMessageNames[] = {"a", "A", "ab", "aB", "Ab", "AB", "A.B", "id", "Id", "M_1", "m_1"};
-const char* const kSignalNames[] = {"x",       "X",   "id",  "ID",     "B.C",  "C",     "counter", "Counter",
-                                    "crc_ok",  "CRC", "crc", "Travel", "dlc",  "a_b",   "A_B",     "timestamp"};
+const char* const kMessageNames[] = {"a",   "A",  "ab", "aB",  "Ab", "AB",
+                                     "A.B", "id", "Id", "M_1", "m_1"};
+const char* const kSignalNames[] = {"x",       "X",       "id",     "ID",       "B.C", "C",
+                                    "counter", "Counter", "crc_ok", "CRC",      "crc", "Travel",
+                                    "dlc",     "a_b",     "A_B",    "timestamp"};
 constexpr uint32_t kIds[] = {1, 2, 3, 7, 0x80000001u, 0x80000002u, 0x80000007u, 100, 0x80000100u};
 
 std::string random_dbc(Rng& rng) {
@@ -84,10 +86,13 @@ void check_layout(const DbcFile& dbc, const std::string& text) {
       CHECK(column >= 0 && column < static_cast<int>(layout.names.size()));
       const std::string& name = layout.names[static_cast<size_t>(column)];
       const std::string qualified = m.name + "." + s.name;
-      CHECK_TEXT(name == s.name || name.rfind(qualified, 0) == 0, (name + " for " + qualified + " in\n" + text).c_str());
+      CHECK_TEXT(name == s.name || name.rfind(qualified, 0) == 0,
+                 (name + " for " + qualified + " in\n" + text).c_str());
       if (name != s.name) CHECK(name == qualified || name[qualified.size()] == '@');
       const auto it = signal_of_column.emplace(column, s.name).first;
-      CHECK_TEXT(it->second == s.name, ("column " + name + " holds " + it->second + " and " + s.name + " in\n" + text).c_str());
+      CHECK_TEXT(
+          it->second == s.name,
+          ("column " + name + " holds " + it->second + " and " + s.name + " in\n" + text).c_str());
     }
   }
 }

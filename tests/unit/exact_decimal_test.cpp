@@ -43,8 +43,8 @@ TEST(ExactDecimal, ParsesPlainAndExponentForms) {
 }
 
 TEST(ExactDecimal, RefusesWhatIsNotADecimal) {
-  for (const char* bad : {"", " 1", "1 ", "1,5", "0x10", "inf", "nan", "1e", "e3", ".", "-", "1.2.3",
-                          "1234567890123456789"})
+  for (const char* bad : {"", " 1", "1 ", "1,5", "0x10", "inf", "nan", "1e", "e3", ".", "-",
+                          "1.2.3", "1234567890123456789"})
     CHECK_TEXT(!parse_decimal(bad).has_value(), bad);
 }
 
@@ -54,7 +54,7 @@ TEST(ExactDecimal, TrailingZerosBeyondEighteenDigitsAreNotSignificant) {
   check_parse("1.500000000000000000000", 150000000000000000, 17);
   check_parse("0.250", 250, 3);
   check_parse("120000000000000000.000000", 120000000000000000, 0);
-  check_parse("1e00001", 10, 0);   // leading zeros of an exponent are fine
+  check_parse("1e00001", 10, 0);  // leading zeros of an exponent are fine
   check_parse("0e999999", 0, 0);
   CHECK(!parse_decimal("1.0000000000000000001").has_value());  // 20 significant digits
 }
@@ -62,11 +62,14 @@ TEST(ExactDecimal, TrailingZerosBeyondEighteenDigitsAreNotSignificant) {
 TEST(ExactDecimal, SaysWhyATextIsNotAnExactDecimal) {
   using kingpin::host::DecimalRefusal;
   using kingpin::host::why_not_decimal;
-  for (const char* text : {"", "abc", "1,5", "0x10", "inf", "nan", "1e", "e3", ".", "-", "1.2.3", "5mm", "1e+"})
+  for (const char* text :
+       {"", "abc", "1,5", "0x10", "inf", "nan", "1e", "e3", ".", "-", "1.2.3", "5mm", "1e+"})
     CHECK_TEXT(why_not_decimal(text) == DecimalRefusal::not_a_number, text);
-  for (const char* text : {"1e300", "-1e19", "12345678901234567890", "1e999999999999", "99999999999999999999.5"})
+  for (const char* text :
+       {"1e300", "-1e19", "12345678901234567890", "1e999999999999", "99999999999999999999.5"})
     CHECK_TEXT(why_not_decimal(text) == DecimalRefusal::too_large, text);
-  for (const char* text : {"1e-300", "0.0000000000000000001", "1.0000000000000000001", "123456789.0123456789"})
+  for (const char* text :
+       {"1e-300", "0.0000000000000000001", "1.0000000000000000001", "123456789.0123456789"})
     CHECK_TEXT(why_not_decimal(text) == DecimalRefusal::too_precise, text);
 }
 
@@ -85,7 +88,8 @@ TEST(ExactDecimal, RoundsToTheStepWithTiesAwayFromZero) {
   LONGLONGS_EQUAL(-1, *round_scaled(*parse_decimal("-0.005"), 100, 1));
   LONGLONGS_EQUAL(0, *round_scaled(*parse_decimal("0.00499"), 100, 1));
   LONGLONGS_EQUAL(123, *round_scaled(*parse_decimal("1.234"), 100, 1));
-  LONGLONGS_EQUAL(1235, *round_scaled(*parse_decimal("12.345"), 100, 1));  // a binary double has 12.3449999
+  LONGLONGS_EQUAL(
+      1235, *round_scaled(*parse_decimal("12.345"), 100, 1));  // a binary double has 12.3449999
   LONGLONGS_EQUAL(-32767, *round_scaled(*parse_decimal("-327.67"), 100, 1));
   // seconds to microseconds
   LONGLONGS_EQUAL(1500000, *round_scaled(*parse_decimal("1.5"), 1000000, 1));
@@ -98,7 +102,8 @@ TEST(ExactDecimal, ScalesPastInt64WhenTheResultFits) {
   LONGLONGS_EQUAL(1700000000123400, *round_scaled(*parse_decimal("1700000000.1234"), 1000000, 1));
   LONGLONGS_EQUAL(1700000000123457,
                   *round_scaled(*parse_decimal("1700000000.1234565"), 1000000, 1));  // tie: away
-  LONGLONGS_EQUAL(-9999999999999999, *round_scaled(*parse_decimal("-9999999999.999999"), 1000000, 1));
+  LONGLONGS_EQUAL(-9999999999999999,
+                  *round_scaled(*parse_decimal("-9999999999.999999"), 1000000, 1));
   LONGLONGS_EQUAL(8999999999999999991, *round_scaled(*parse_decimal("999999999999999999"), 9, 1));
   CHECK(!round_scaled(*parse_decimal("999999999999999999"), 10, 1).has_value());
   CHECK(!round_scaled(*parse_decimal("-999999999999999999"), 10, 1).has_value());
@@ -116,7 +121,11 @@ TEST(ExactDecimal, RatiosWithDenominatorsThatDivideAPowerOfTen) {
 
 TEST(ExactDecimal, ScalesRawValuesWithFactorAndOffset) {
   // 250 x 0.5 + (-40) = 85.0; -3 x 0.01 + 0.125 = 0.095
-  STRCMP_EQUAL("85.0", format_decimal(*scale_raw(250, *parse_decimal("0.5"), *parse_decimal("-40"))).c_str());
-  STRCMP_EQUAL("0.095", format_decimal(*scale_raw(-3, *parse_decimal("0.01"), *parse_decimal("0.125"))).c_str());
+  STRCMP_EQUAL(
+      "85.0",
+      format_decimal(*scale_raw(250, *parse_decimal("0.5"), *parse_decimal("-40"))).c_str());
+  STRCMP_EQUAL(
+      "0.095",
+      format_decimal(*scale_raw(-3, *parse_decimal("0.01"), *parse_decimal("0.125"))).c_str());
   CHECK(!scale_raw(INT64_MAX, *parse_decimal("10"), *parse_decimal("0")).has_value());
 }

@@ -24,8 +24,8 @@ constexpr Int128 kOne = Fixed::kOne;
 Fixed raw(int64_t r) { return Fixed::from_raw(r); }
 
 std::string text(const char* op, int64_t a, int64_t b, int64_t got) {
-  return std::string(op) + "(" + std::to_string(a) + ", " + std::to_string(b) + ") = " +
-         std::to_string(got);
+  return std::string(op) + "(" + std::to_string(a) + ", " + std::to_string(b) +
+         ") = " + std::to_string(got);
 }
 
 Int128 abs128(Int128 v) { return v < 0 ? -v : v; }
@@ -56,7 +56,8 @@ void check_rounded(Int128 num, Int128 den, int64_t got, const std::string& what)
   if (twice < den) return;
   CHECK_TEXT(twice == den, (what + ": not rounded to nearest").c_str());
   // A tie: away from zero means got has num's sign and err too.
-  CHECK_TEXT((num > 0 && err > 0) || (num < 0 && err < 0), (what + ": tie not away from zero").c_str());
+  CHECK_TEXT((num > 0 && err > 0) || (num < 0 && err < 0),
+             (what + ": tie not away from zero").c_str());
 }
 
 void check_add(int64_t a, int64_t b) {
@@ -122,10 +123,9 @@ const int64_t kEdges[] = {0,
 TEST_GROUP(FixedArith){};
 
 TEST(FixedArith, FromIntIsExact) {
-  const int values[] = {0, 1, -1, 2, 1000, -1000, 32767, -32768, 1 << 20,
-                        INT32_MAX, INT32_MIN};
-  for (int n : values) LONGLONGS_EQUAL(static_cast<int64_t>(n) * (int64_t{1} << 24),
-                                       Fixed::from_int(n).raw());
+  const int values[] = {0, 1, -1, 2, 1000, -1000, 32767, -32768, 1 << 20, INT32_MAX, INT32_MIN};
+  for (int n : values)
+    LONGLONGS_EQUAL(static_cast<int64_t>(n) * (int64_t{1} << 24), Fixed::from_int(n).raw());
 }
 
 TEST(FixedArith, FromRatioIsRoundedToNearest) {
@@ -150,7 +150,7 @@ TEST(FixedArith, FromRatioIsRoundedToNearest) {
   LONGLONGS_EQUAL(11184811, Fixed::from_ratio(2, 3).raw());    // 11184810.67
   LONGLONGS_EQUAL(-11184811, Fixed::from_ratio(-2, 3).raw());  // symmetric
   LONGLONGS_EQUAL(-11184811, Fixed::from_ratio(2, -3).raw());
-  LONGLONGS_EQUAL(16777, Fixed::from_ratio(1, 1000).raw());    // 16777.216
+  LONGLONGS_EQUAL(16777, Fixed::from_ratio(1, 1000).raw());  // 16777.216
 }
 
 TEST(FixedArith, AddSubExactOrSaturated) {
@@ -175,10 +175,11 @@ TEST(FixedArith, SaturatesInsteadOfWrapping) {
   LONGLONGS_EQUAL(kMin, (raw(kMax) * Fixed::from_int(-2)).raw());
   LONGLONGS_EQUAL(kMax, (raw(kMin) * raw(kMin)).raw());
   LONGLONGS_EQUAL(kMin, (raw(kMin) * raw(kMax)).raw());
-  LONGLONGS_EQUAL(kMax, (Fixed::from_int(1 << 20) * Fixed::from_int(1 << 20)).raw());  // 2^40 > 2^39
+  LONGLONGS_EQUAL(kMax,
+                  (Fixed::from_int(1 << 20) * Fixed::from_int(1 << 20)).raw());  // 2^40 > 2^39
   LONGLONGS_EQUAL(kMax, (raw(kMax) / raw(1)).raw());
   LONGLONGS_EQUAL(kMin, (raw(kMax) / raw(-1)).raw());
-  LONGLONGS_EQUAL(kMin, (Fixed::from_int(-(1 << 16)) / raw(1)).raw());  // -2^40
+  LONGLONGS_EQUAL(kMin, (Fixed::from_int(-(1 << 16)) / raw(1)).raw());         // -2^40
   LONGLONGS_EQUAL(-(int64_t{1} << 49), (Fixed::from_int(-2) / raw(1)).raw());  // -2^25 fits
   // The range is symmetric, so negation is exact at both ends, and a raw
   // below the range is clamped to it.
@@ -228,9 +229,10 @@ TEST(FixedArith, MulRoundedToNearestTiesAway) {
 // product.
 TEST(FixedArith, MulEveryPathAtItsEdges) {
   const int64_t k32 = int64_t{1} << 32;
-  const int64_t sizes[] = {0, 1, 3, (int64_t{1} << 23) + 1, Fixed::kOne, k32 - 2, k32 - 1,
-                           k32, k32 + 1, 3 * k32 + 12345, int64_t{1} << 40,
-                           (int64_t{1} << 55) + 7, kMax};
+  const int64_t sizes[] = {
+      0,       1,   3,       (int64_t{1} << 23) + 1, Fixed::kOne,      k32 - 2,
+      k32 - 1, k32, k32 + 1, 3 * k32 + 12345,        int64_t{1} << 40, (int64_t{1} << 55) + 7,
+      kMax};
   for (int64_t a : sizes)
     for (int64_t b : sizes) {
       check_mul(a, b);
@@ -240,8 +242,8 @@ TEST(FixedArith, MulEveryPathAtItsEdges) {
     }
   // Exact ties (the product is 2^23 modulo 2^24) in each path.
   const int64_t tie_pairs[][2] = {
-      {3, int64_t{1} << 23},                                   // one product
-      {(int64_t{1} << 40) + 1, int64_t{1} << 23},              // two
+      {3, int64_t{1} << 23},                                               // one product
+      {(int64_t{1} << 40) + 1, int64_t{1} << 23},                          // two
       {(int64_t{1} << 33) + 1, (int64_t{1} << 33) + (int64_t{1} << 23)}};  // four
   for (const auto& t : tie_pairs) {
     const Int128 p = static_cast<Int128>(t[0]) * t[1];

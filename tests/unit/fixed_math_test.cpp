@@ -57,7 +57,8 @@ void check_sqrt(int64_t a, SqrtStats& stats) {
   const long double e = fabsl(static_cast<long double>(r) - exact);
   if (!(lo < four_n && four_n < hi) || !(e <= 0.5L + 1e-6L))
     FAIL(("sqrt(raw " + std::to_string(a) + ") = raw " + std::to_string(r) +
-          ": not correctly rounded, " + num(e) + " LSB from sqrtl").c_str());
+          ": not correctly rounded, " + num(e) + " LSB from sqrtl")
+             .c_str());
   if (e > stats.worst_lsb) {
     stats.worst_lsb = e;
     stats.worst_at = a;
@@ -76,7 +77,7 @@ long double wrap(long double d) {
 struct AngleStats {
   long double worst_lsb = 0.0L;  // against atan2 of the exact (raw) inputs
   int64_t worst_x = 0, worst_y = 0;
-  long double worst_large_lsb = 0.0L;  // both |x|, |y| >= 2^10 LSB
+  long double worst_large_lsb = 0.0L;           // both |x|, |y| >= 2^10 LSB
   long double worst_quantised_excess = -1e30L;  // against the intended angle: error - allowed
 };
 
@@ -89,7 +90,8 @@ long double check_atan2(int64_t y, int64_t x, AngleStats& stats) {
   const long double e = fabsl(wrap(static_cast<long double>(got) - exact));
   if (!(got > -kHalfTurnRaw && got <= kHalfTurnRaw) || !(e <= 2.0L))
     FAIL(("atan2_deg(raw " + std::to_string(y) + ", raw " + std::to_string(x) + ") = raw " +
-          std::to_string(got) + ": " + num(e) + " LSB from atan2l, or out of (-180, 180]").c_str());
+          std::to_string(got) + ": " + num(e) + " LSB from atan2l, or out of (-180, 180]")
+             .c_str());
   if (e > stats.worst_lsb) {
     stats.worst_lsb = e;
     stats.worst_x = x;
@@ -113,19 +115,20 @@ void check_direction(long double theta_deg, long double m, AngleStats& stats) {
   if (x == 0 && y == 0) return;  // below one LSB: no direction left
   const long double got = check_atan2(y, x, stats);
   const long double q = 0.70710678118654752440L / m;
-  const long double allowed = 2.0L + (q >= 1.0L ? 180.0L : asinl(q)) * kDegPerRad * kScale * (1.0L + 1e-9L);
+  const long double allowed =
+      2.0L + (q >= 1.0L ? 180.0L : asinl(q)) * kDegPerRad * kScale * (1.0L + 1e-9L);
   const long double e = fabsl(wrap(got - theta_deg * kScale));
   if (!(e <= allowed))
     FAIL(("direction " + num(theta_deg) + " deg at radius " + num(m) + " LSB: " + num(e) +
-          " LSB off, allowed " + num(allowed)).c_str());
+          " LSB off, allowed " + num(allowed))
+             .c_str());
   stats.worst_quantised_excess = fmaxl(stats.worst_quantised_excess, e - allowed);
 }
 
 // Radii in LSB from a few quanta to 5e11 units (near the top of the range).
-const long double kRadii[] = {1.0L,          2.0L,          3.0L,          5.0L,
-                              10.0L,         100.0L,        1024.0L,       65536.0L,
-                              kScale,        1000 * kScale, 1e6L * kScale, 1e10L * kScale,
-                              5e11L * kScale};
+const long double kRadii[] = {1.0L,          2.0L,           3.0L,          5.0L,   10.0L,
+                              100.0L,        1024.0L,        65536.0L,      kScale, 1000 * kScale,
+                              1e6L * kScale, 1e10L * kScale, 5e11L * kScale};
 constexpr int kRadiusCount = sizeof kRadii / sizeof kRadii[0];
 
 // --- asin -------------------------------------------------------------------
@@ -162,7 +165,8 @@ void check_asin(int64_t r, AsinStats& stats) {
   const bool small = fabsl(s) <= 1.0L / 32;
   if (!(e <= allowed) || (small && !(e <= 2.0L)))
     FAIL(("asin_deg(raw " + std::to_string(r) + "): " + num(e) +
-          " LSB from asinl; allowed 2 for |s| <= 1/32, else by the model " + num(allowed)).c_str());
+          " LSB from asinl; allowed 2 for |s| <= 1/32, else by the model " + num(allowed))
+             .c_str());
   if (small) stats.worst_small_lsb = fmaxl(stats.worst_small_lsb, e);
   if (fabsl(s) <= 0.9L) stats.worst_mid_lsb = fmaxl(stats.worst_mid_lsb, e);
   if (e > stats.worst_lsb) {
@@ -242,7 +246,8 @@ TEST(FixedMath, Atan2AllDirectionsAndMagnitudes) {
   // the axes and of +-180.
   const int coarse = fixed_helpers::samples(3600, 360);
   for (int r = 0; r < kRadiusCount; ++r) {
-    for (int k = 0; k < coarse; ++k) check_direction(-180.0L + 360.0L * k / coarse, kRadii[r], stats);
+    for (int k = 0; k < coarse; ++k)
+      check_direction(-180.0L + 360.0L * k / coarse, kRadii[r], stats);
     for (int axis = -2; axis <= 2; ++axis)
       for (long double d : {-1e-7L, -1e-9L, 0.0L, 1e-9L, 1e-7L})
         check_direction(90.0L * axis + d, kRadii[r], stats);
@@ -286,10 +291,10 @@ TEST(FixedMath, Atan2Axes) {
 TEST(FixedMath, AsinOverTheWholeDomain) {
   AsinStats stats;
   for_asin_inputs([&](int64_t r) { check_asin(r, stats); });
-  print_worst("asin_deg: worst " + num(stats.worst_lsb) + " LSB from asinl (s = " +
-              num(static_cast<long double>(stats.worst_at) / kScale) + "); |s| <= 1/32: " +
-              num(stats.worst_small_lsb) + " LSB; |s| <= 0.9: " + num(stats.worst_mid_lsb) +
-              " LSB");
+  print_worst("asin_deg: worst " + num(stats.worst_lsb) +
+              " LSB from asinl (s = " + num(static_cast<long double>(stats.worst_at) / kScale) +
+              "); |s| <= 1/32: " + num(stats.worst_small_lsb) +
+              " LSB; |s| <= 0.9: " + num(stats.worst_mid_lsb) + " LSB");
 }
 
 TEST(FixedMath, AsinEndsAndClamp) {
@@ -304,8 +309,8 @@ TEST(FixedMath, AsinEndsAndClamp) {
   LONGLONGS_EQUAL(-90 * deg, kingpin::fixed::asin_deg(raw(-Fixed::kOne - 1)).raw());
   LONGLONGS_EQUAL(-90 * deg, kingpin::fixed::asin_deg(raw(Fixed::kMinRaw)).raw());
   // asin(1/2) = 30 deg; asin(-1/2) = -30.
-  const long double e30 = fabsl(static_cast<long double>(
-      kingpin::fixed::asin_deg(Fixed::from_ratio(1, 2)).raw() - 30 * deg));
+  const long double e30 = fabsl(
+      static_cast<long double>(kingpin::fixed::asin_deg(Fixed::from_ratio(1, 2)).raw() - 30 * deg));
   CHECK(e30 <= asin_error_model(Fixed::kOne / 2));
 }
 
@@ -340,8 +345,10 @@ TEST(FixedSinCos, WithinTwoLsbOfTheCLibraryOverPlusMinus90) {
     worst = fmaxl(worst, fabsl(static_cast<long double>(c.raw()) * lsb - cosl(a)) / lsb);
   };
   for (int64_t raw = -limit; raw <= limit; raw += 104729) check(raw);  // ~28,800 angles
-  for (int64_t raw : {-limit, limit, int64_t{0}, int64_t{1}, int64_t{-1}, limit - 1, -limit + 1}) check(raw);
-  CHECK_TEXT(worst <= 2.0L, ("worst " + std::to_string(static_cast<double>(worst)) + " LSB").c_str());
+  for (int64_t raw : {-limit, limit, int64_t{0}, int64_t{1}, int64_t{-1}, limit - 1, -limit + 1})
+    check(raw);
+  CHECK_TEXT(worst <= 2.0L,
+             ("worst " + std::to_string(static_cast<double>(worst)) + " LSB").c_str());
   Fixed s, c, s90, c90;
   kingpin::fixed::sin_cos_deg(Fixed::from_int(120), s, c);
   kingpin::fixed::sin_cos_deg(Fixed::from_int(90), s90, c90);

@@ -8,13 +8,13 @@
 
 #include <string>
 
-#include "fixed/fixed_math.hpp"
 #include "common/fixed_convert.hpp"
-#include "model/geometry_file.hpp"
 #include "common/math_double.hpp"
+#include "fixed/fixed_math.hpp"
 #include "kinematics/characteristics.hpp"
 #include "kinematics/make_linkage.hpp"
 #include "kinematics/solver.hpp"
+#include "model/geometry_file.hpp"
 #include "support/exact_oracle.hpp"
 #include "support/fixed_helpers.hpp"
 #include "support/test_geometries.hpp"
@@ -31,9 +31,9 @@ using kingpin::host::to_fixed;
 
 namespace {
 
-constexpr double kAngleTol = 0.002;  // deg
-constexpr double kPosTol = 0.01;     // mm
-constexpr double kLenTol = 0.02;     // mm, scrub and trail
+constexpr double kAngleTol = 0.002;    // deg
+constexpr double kPosTol = 0.01;       // mm
+constexpr double kLenTol = 0.02;       // mm, scrub and trail
 constexpr double kResidualTol = 1e-4;  // mm, link lengths of the fixed pose, in double
 
 struct Corner {
@@ -56,8 +56,8 @@ CornerGeometry<double> example(const char* name) {
 
 // The answer of one engine (or the oracle) at one target, in double.
 struct Answer {
-  double angle[5];  // camber, toe, caster, KPI, steer
-  double length[2];  // scrub, trail
+  double angle[5];        // camber, toe, caster, KPI, steer
+  double length[2];       // scrub, trail
   Vec3<double> point[5];  // UBJ, LBJ, TRO, WC, CP
 };
 const char* const kAngleNames[5] = {"camber", "toe", "caster", "KPI", "steer"};
@@ -106,42 +106,58 @@ void compare(const Answer& fixed, const Answer& ref, const char* ref_name, doubl
     const double d = fabs(fixed.angle[i] - ref.angle[i]);
     e.angle.note(d, travel, rack);
     if (!(d <= kAngleTol))
-      FAIL(where((std::string(kAngleNames[i]) + " vs " + ref_name + " off by " +
-                  std::to_string(d) + " deg").c_str(), travel, rack).c_str());
+      FAIL(where((std::string(kAngleNames[i]) + " vs " + ref_name + " off by " + std::to_string(d) +
+                  " deg")
+                     .c_str(),
+                 travel, rack)
+               .c_str());
     const double p = geometries::distance(fixed.point[i], ref.point[i]);
     (i < 3 ? e.joint : e.wheel).note(p, travel, rack);
     if (!(p <= kPosTol))
-      FAIL(where((std::string(kPointNames[i]) + " vs " + ref_name + " off by " +
-                  std::to_string(p) + " mm").c_str(), travel, rack).c_str());
+      FAIL(where((std::string(kPointNames[i]) + " vs " + ref_name + " off by " + std::to_string(p) +
+                  " mm")
+                     .c_str(),
+                 travel, rack)
+               .c_str());
   }
   for (int i = 0; i < 2; ++i) {
     const double d = fabs(fixed.length[i] - ref.length[i]);
     e.length.note(d, travel, rack);
     if (!(d <= kLenTol))
       FAIL(where((std::string(kLengthNames[i]) + " vs " + ref_name + " off by " +
-                  std::to_string(d) + " mm").c_str(), travel, rack).c_str());
+                  std::to_string(d) + " mm")
+                     .c_str(),
+                 travel, rack)
+               .c_str());
   }
 }
 
 // How far the fixed pose, taken exactly into double, is from closing the
 // links: each link's length against its design length, computed here from
 // the double geometry, and the wheel centre's height against the target.
-double closure_error(const Corner& c, const kingpin::Pose<double>& p, double travel,
-                     double rack) {
+double closure_error(const Corner& c, const kingpin::Pose<double>& p, double travel, double rack) {
   using geometries::distance;
   const kingpin::Hardpoints<double>& h = c.g.points;
   const Vec3<double> tri = {h.at(kingpin::PointId::tie_rod_inner).x + rack * c.g.rack_axis.x,
                             h.at(kingpin::PointId::tie_rod_inner).y + rack * c.g.rack_axis.y,
                             h.at(kingpin::PointId::tie_rod_inner).z + rack * c.g.rack_axis.z};
   const double pairs[8][2] = {
-      {distance(p.ubj, h.at(kingpin::PointId::upper_front)), distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_front))},
-      {distance(p.ubj, h.at(kingpin::PointId::upper_rear)), distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_rear))},
-      {distance(p.lbj, h.at(kingpin::PointId::lower_front)), distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_front))},
-      {distance(p.lbj, h.at(kingpin::PointId::lower_rear)), distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_rear))},
-      {distance(p.ubj, p.lbj), distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::lower_ball_joint))},
-      {distance(p.tro, p.ubj), distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::upper_ball_joint))},
-      {distance(p.tro, p.lbj), distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::lower_ball_joint))},
-      {distance(p.tro, tri), distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::tie_rod_inner))}};
+      {distance(p.ubj, h.at(kingpin::PointId::upper_front)),
+       distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_front))},
+      {distance(p.ubj, h.at(kingpin::PointId::upper_rear)),
+       distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_rear))},
+      {distance(p.lbj, h.at(kingpin::PointId::lower_front)),
+       distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_front))},
+      {distance(p.lbj, h.at(kingpin::PointId::lower_rear)),
+       distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_rear))},
+      {distance(p.ubj, p.lbj), distance(h.at(kingpin::PointId::upper_ball_joint),
+                                        h.at(kingpin::PointId::lower_ball_joint))},
+      {distance(p.tro, p.ubj),
+       distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::upper_ball_joint))},
+      {distance(p.tro, p.lbj),
+       distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::lower_ball_joint))},
+      {distance(p.tro, tri),
+       distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::tie_rod_inner))}};
   double worst = 0.0;
   for (const auto& pair : pairs) worst = fmax(worst, fabs(pair[0] - pair[1]));
   // The wheel centre of the fixed pose, carried by the double engine's body
@@ -173,7 +189,8 @@ GridResult check_grid(const Corner& c, int rack_steps,
       const kingpin::Target<Fixed> to = {to_fixed(travel), to_fixed(rack)};
       const kingpin::SolveReport<Fixed> r =
           kingpin::march(c.kf, pose, kingpin::Target<Fixed>{Fixed(), Fixed()}, to, policy);
-      if (r.status != kingpin::SolveStatus::ok) FAIL(where("fixed solve failed", travel, rack).c_str());
+      if (r.status != kingpin::SolveStatus::ok)
+        FAIL(where("fixed solve failed", travel, rack).c_str());
       CHECK(r.iterations <= r.substeps * kingpin::kMaxNewtonIterations);
       const int per = (r.iterations + r.substeps - 1) / r.substeps;
       if (per > res.worst_iterations_per_substep) res.worst_iterations_per_substep = per;
@@ -188,7 +205,8 @@ GridResult check_grid(const Corner& c, int rack_steps,
       res.residual.note(closure, travel, rack);
       if (!(closure <= kResidualTol))
         FAIL(where(("fixed pose misses closure by " + std::to_string(closure) + " mm").c_str(),
-                   travel, rack).c_str());
+                   travel, rack)
+                 .c_str());
       ++res.poses;
     }
   return res;
@@ -203,17 +221,17 @@ std::string worst_text(const char* name, const Worst& w, const char* unit) {
 
 void report(const char* corner, const GridResult& r) {
   const std::string line =
-      std::string(corner) + ": " + std::to_string(r.poses) + " poses; vs double: " +
-      worst_text("angle", r.vs_double.angle, "deg") + ", " +
+      std::string(corner) + ": " + std::to_string(r.poses) +
+      " poses; vs double: " + worst_text("angle", r.vs_double.angle, "deg") + ", " +
       worst_text("joints", r.vs_double.joint, "mm") + ", " +
       worst_text("WC/CP", r.vs_double.wheel, "mm") + ", " +
-      worst_text("scrub/trail", r.vs_double.length, "mm") + "; vs oracle: " +
-      worst_text("angle", r.vs_oracle.angle, "deg") + ", " +
+      worst_text("scrub/trail", r.vs_double.length, "mm") +
+      "; vs oracle: " + worst_text("angle", r.vs_oracle.angle, "deg") + ", " +
       worst_text("joints", r.vs_oracle.joint, "mm") + ", " +
       worst_text("WC/CP", r.vs_oracle.wheel, "mm") + ", " +
       worst_text("scrub/trail", r.vs_oracle.length, "mm") + "; " +
-      worst_text("closure", r.residual, "mm") + "; Newton iterations per sub-step <= " +
-      std::to_string(r.worst_iterations_per_substep);
+      worst_text("closure", r.residual, "mm") +
+      "; Newton iterations per sub-step <= " + std::to_string(r.worst_iterations_per_substep);
   UT_PRINT(line.c_str());
 }
 

@@ -63,17 +63,17 @@ Uint128 random128(Rng& rng) {
   const uint64_t hi = rng.log_uniform();
   const uint64_t lo = rng.next();
   const int mode = static_cast<int>(rng.next() % 3u);
-  if (mode == 0) return rng.log_uniform();                       // < 2^64
+  if (mode == 0) return rng.log_uniform();                      // < 2^64
   if (mode == 1) return (static_cast<Uint128>(hi) << 64) | lo;  // >= 2^64 mostly
-  return (static_cast<Uint128>(rng.next()) << 64) | lo;          // full width
+  return (static_cast<Uint128>(rng.next()) << 64) | lo;         // full width
 }
 
 void check_mul(uint64_t a, uint64_t b) {
   const Uint128 expected = static_cast<Uint128>(a) * b;
   const Uint128 got = to_u128(kingpin::fixed::mul_wide(a, b));
   if (got != expected) {
-    FAIL(("mul_wide(" + hex(a) + ", " + hex(b) + ") = " + hex(got) + ", expected " +
-          hex(expected)).c_str());
+    FAIL(("mul_wide(" + hex(a) + ", " + hex(b) + ") = " + hex(got) + ", expected " + hex(expected))
+             .c_str());
   }
 }
 

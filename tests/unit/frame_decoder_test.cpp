@@ -25,7 +25,9 @@ using kingpin::host::LogFrame;
 
 namespace {
 
-DbcFile project_dbc() { return kingpin::host::load_dbc(std::string(KINGPIN_SOURCE_DIR) + "/dbc/kingpin.dbc"); }
+DbcFile project_dbc() {
+  return kingpin::host::load_dbc(std::string(KINGPIN_SOURCE_DIR) + "/dbc/kingpin.dbc");
+}
 
 LogFrame logged(const CanFrame& f, const char* ts = "1.000000") {
   LogFrame l;
@@ -51,8 +53,10 @@ std::string field(const std::string& row, int i) {
 }
 
 const char* const kColumns =
-    "timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Travel,SensorStatus,Rack,Camber,Toe,"
-    "Caster,Valid,SensorFault,Clamped,RackStale,KPI,Scrub,Trail,RoadCamber,Roll,Pitch,Warp,CrcErrors,CounterErrors,Timeouts,"
+    "timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Travel,SensorStatus,Rack,"
+    "Camber,Toe,"
+    "Caster,Valid,SensorFault,Clamped,RackStale,KPI,Scrub,Trail,RoadCamber,Roll,Pitch,Warp,"
+    "CrcErrors,CounterErrors,Timeouts,"
     "DroppedFrames,GeometryId,State,ConfigFL,ConfigFR,ConfigRL,ConfigRR,BudgetUseFL,BudgetUseFR,"
     "BudgetUseRL,BudgetUseRR,DamperFL,DamperFR,DamperRL,DamperRR";
 
@@ -71,13 +75,18 @@ TEST(FrameDecoder, SensorFrameValuesAndCounters) {
   FrameDecoder d(dbc);
   // Travel -12.34 mm = raw -1234, status 0, counter 5.
   const std::string first = d.row(logged(fake_bus::ref_sensor_frame(0x120, -1234, 0, 5)));
-  STRCMP_EQUAL("1.000000,vcan0,0x120,RideHeight_FL,8,1,5,first,-12.34,0,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,", first.c_str());
+  STRCMP_EQUAL(
+      "1.000000,vcan0,0x120,RideHeight_FL,8,1,5,first,-12.34,0,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,",
+      first.c_str());
   // The same counter again: repeated; then 7: one frame missed; then 8: ok.
-  STRCMP_EQUAL("repeated", field(d.row(logged(fake_bus::ref_sensor_frame(0x120, 0, 0, 5))), 7).c_str());
-  STRCMP_EQUAL("jumped 1", field(d.row(logged(fake_bus::ref_sensor_frame(0x120, 0, 0, 7))), 7).c_str());
+  STRCMP_EQUAL("repeated",
+               field(d.row(logged(fake_bus::ref_sensor_frame(0x120, 0, 0, 5))), 7).c_str());
+  STRCMP_EQUAL("jumped 1",
+               field(d.row(logged(fake_bus::ref_sensor_frame(0x120, 0, 0, 7))), 7).c_str());
   STRCMP_EQUAL("ok", field(d.row(logged(fake_bus::ref_sensor_frame(0x120, 0, 0, 8))), 7).c_str());
   // Another ID has its own sequence; 15 -> 0 wraps to ok.
-  STRCMP_EQUAL("first", field(d.row(logged(fake_bus::ref_sensor_frame(0x130, 1, 0, 15))), 7).c_str());
+  STRCMP_EQUAL("first",
+               field(d.row(logged(fake_bus::ref_sensor_frame(0x130, 1, 0, 15))), 7).c_str());
   const std::string wrap = d.row(logged(fake_bus::ref_sensor_frame(0x130, 32767, 255, 0)));
   STRCMP_EQUAL("1.000000,vcan0,0x130,RackPosition,8,1,0,ok,,255,327.67", head(wrap, 11).c_str());
   LONGS_EQUAL(6, d.stats().frames);
@@ -95,7 +104,8 @@ TEST(FrameDecoder, ABadCrcIsFlaggedAndItsCounterLeftUnchecked) {
   const std::string row = d.row(logged(bad));
   STRCMP_EQUAL("1.000000,vcan0,0x121,RideHeight_FR,8,0,2,,0.10", head(row, 9).c_str());
   // As the module does: the next good frame's counter jumps over the bad one.
-  STRCMP_EQUAL("jumped 1", field(d.row(logged(fake_bus::ref_sensor_frame(0x121, 10, 0, 3))), 7).c_str());
+  STRCMP_EQUAL("jumped 1",
+               field(d.row(logged(fake_bus::ref_sensor_frame(0x121, 10, 0, 3))), 7).c_str());
   LONGS_EQUAL(1, d.stats().crc_failures);
 }
 
@@ -112,26 +122,30 @@ TEST(FrameDecoder, AlignmentValuesAreExactAtTheirResolution) {
   fake_bus::ref_put(f.data, 52, 1, 1);
   fake_bus::ref_put(f.data, 54, 1, 1);
   f.data[7] = fake_bus::ref_e2e_crc(f.id, f.data);
-  STRCMP_EQUAL("2.5,can1,0x221,Alignment_FR,8,1,3,first,,,,-1.234,0.014,4.500,1,0,1,0,,,,,,,,,,,,,,,,,,,,,,,,,",
-               [&] {
-                 LogFrame l = logged(f, "2.5");
-                 l.iface = "can1";
-                 return d.row(l);
-               }()
-                   .c_str());
+  STRCMP_EQUAL(
+      "2.5,can1,0x221,Alignment_FR,8,1,3,first,,,,-1.234,0.014,4.500,1,0,1,0,,,,,,,,,,,,,,,,,,,,,,,"
+      ",,",
+      [&] {
+        LogFrame l = logged(f, "2.5");
+        l.iface = "can1";
+        return d.row(l);
+      }()
+          .c_str());
 }
 
 TEST(FrameDecoder, UnknownIdsAndShortFrames) {
   const DbcFile dbc = project_dbc();
   FrameDecoder d(dbc);
   const CanFrame unknown = {0x7FF, 2, {0xAA, 0xBB, 0, 0, 0, 0, 0, 0}};
-  STRCMP_EQUAL("1.000000,vcan0,0x7FF,,2,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,", d.row(logged(unknown)).c_str());
+  STRCMP_EQUAL("1.000000,vcan0,0x7FF,,2,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,",
+               d.row(logged(unknown)).c_str());
   LogFrame ext = logged({0x120, 8, {0, 0, 0, 0, 0, 0, 0, 0}});
   ext.extended = true;  // extended 0x00000120 is not RideHeight_FL
   STRCMP_EQUAL("1.000000,vcan0,0x00000120,,8", head(d.row(ext), 5).c_str());
   // A 2-byte RideHeight frame: Travel fits, the rest does not; the CRC fails.
   const CanFrame short_frame = {0x122, 2, {0x10, 0x00, 0, 0, 0, 0, 0, 0}};
-  STRCMP_EQUAL("1.000000,vcan0,0x122,RideHeight_RL,2,0,,,0.16,,", head(d.row(logged(short_frame)), 11).c_str());
+  STRCMP_EQUAL("1.000000,vcan0,0x122,RideHeight_RL,2,0,,,0.16,,",
+               head(d.row(logged(short_frame)), 11).c_str());
   LONGS_EQUAL(2, d.stats().unknown);
   LONGS_EQUAL(2, d.stats().unknown_ids.size());
   LONGS_EQUAL(1, d.stats().dlc_mismatch);
@@ -197,9 +211,11 @@ TEST(FrameDecoder, DecodesMultiplexedWideFloatAndCanFdSignalsExactly) {
   FrameDecoder d(dbc);
   // "counter" clashes with the fixed column; unmarked Counter too (in all
   // but case); Counter and CRC of an unmarked message are plain signals.
-  STRCMP_EQUAL("timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Sel,Lo,Hi,Mixed.counter,U,D,F,Last,"
-               "Counted.Counter,CRC",
-               d.header().c_str());
+  STRCMP_EQUAL(
+      "timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Sel,Lo,Hi,Mixed.counter,U,"
+      "D,F,Last,"
+      "Counted.Counter,CRC",
+      d.header().c_str());
   // Sel 1 selects Lo: 0xFF = -1; counter byte 7 = 42.
   STRCMP_EQUAL("1.0,can0,0x100,Mixed,8,,,,1,-1,,42,,,,,,",
                d.row(bytes_frame(0x100, {0x01, 0xFF, 0, 0, 0, 0, 0, 0x2A})).c_str());
@@ -207,7 +223,8 @@ TEST(FrameDecoder, DecodesMultiplexedWideFloatAndCanFdSignalsExactly) {
   STRCMP_EQUAL("1.0,can0,0x100,Mixed,8,,,,2,,2330.0,0,,,,,,",
                d.row(bytes_frame(0x100, {0x02, 0x12, 0x34, 0, 0, 0, 0, 0})).c_str());
   // Sel 3 selects neither.
-  STRCMP_EQUAL("1.0,can0,0x100,Mixed,8,,,,3,,,0,,,,,,", d.row(bytes_frame(0x100, {3, 9, 9, 0, 0, 0, 0, 0})).c_str());
+  STRCMP_EQUAL("1.0,can0,0x100,Mixed,8,,,,3,,,0,,,,,,",
+               d.row(bytes_frame(0x100, {3, 9, 9, 0, 0, 0, 0, 0})).c_str());
   // 2^64 - 1 exactly, not 1.8446744073709552e+19.
   STRCMP_EQUAL("1.0,can0,0x101,Wide,8,,,,,,,,18446744073709551615,,,,,",
                d.row(bytes_frame(0x101, {0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF})).c_str());
@@ -215,7 +232,8 @@ TEST(FrameDecoder, DecodesMultiplexedWideFloatAndCanFdSignalsExactly) {
   STRCMP_EQUAL("1.0,can0,0x102,Dbl,8,,,,,,,,,1,,,,",
                d.row(bytes_frame(0x102, {0, 0, 0, 0, 0, 0, 0xF0, 0x3F})).c_str());
   // float 1.5 (0x3FC00000) x 2 + 1 = 4, exactly at the factor's decimals.
-  STRCMP_EQUAL("1.0,can0,0x103,Flt,4,,,,,,,,,,4,,,", d.row(bytes_frame(0x103, {0, 0, 0xC0, 0x3F})).c_str());
+  STRCMP_EQUAL("1.0,can0,0x103,Flt,4,,,,,,,,,,4,,,",
+               d.row(bytes_frame(0x103, {0, 0, 0xC0, 0x3F})).c_str());
   // float 0.1 (0x3DCCCCCD) is 13421773 x 2^-27 = 0.100000001490116119384765625
   // exactly; x 2 + 1, every digit.
   STRCMP_EQUAL("1.0,can0,0x103,Flt,4,,,,,,,,,,1.20000000298023223876953125,,,",
@@ -223,10 +241,13 @@ TEST(FrameDecoder, DecodesMultiplexedWideFloatAndCanFdSignalsExactly) {
   // A 16-byte message: CAN FD frames decoded, a classic frame too short for Last.
   std::vector<uint8_t> sixteen(16, 0);
   sixteen[15] = 0x7E;
-  STRCMP_EQUAL("1.0,can0,0x500,Fd,16,,,,,,,,,,,126,,", d.row(bytes_frame(0x500, sixteen, true)).c_str());
-  STRCMP_EQUAL("1.0,can0,0x500,Fd,8,,,,,,,,,,,,,", d.row(bytes_frame(0x500, {0, 0, 0, 0, 0, 0, 0, 0})).c_str());
+  STRCMP_EQUAL("1.0,can0,0x500,Fd,16,,,,,,,,,,,126,,",
+               d.row(bytes_frame(0x500, sixteen, true)).c_str());
+  STRCMP_EQUAL("1.0,can0,0x500,Fd,8,,,,,,,,,,,,,",
+               d.row(bytes_frame(0x500, {0, 0, 0, 0, 0, 0, 0, 0})).c_str());
   // A CAN FD frame of a classic message: listed, not decoded.
-  STRCMP_EQUAL("1.0,can0,0x101,(CAN FD frame),,,,,,,,,,,,,,", d.row(bytes_frame(0x101, sixteen, true)).c_str());
+  STRCMP_EQUAL("1.0,can0,0x101,(CAN FD frame),,,,,,,,,,,,,,",
+               d.row(bytes_frame(0x101, sixteen, true)).c_str());
   // Counter and CRC of a message without KingpinE2E: values, no E2E verdict.
   STRCMP_EQUAL("1.0,can0,0x105,Counted,8,,,,,,,,,,,,7,170",
                d.row(bytes_frame(0x105, {0, 0, 0, 0, 0, 0, 0x07, 0xAA})).c_str());
@@ -250,7 +271,8 @@ TEST(FrameDecoder, ChoicesWriteValueNamesWhereTheDbcHasThem) {
   const DbcFile project = project_dbc();
   FrameDecoder p(project, sel);
   CanFrame na = fake_bus::ref_sensor_frame(0x120, -32768, 255, 1);
-  STRCMP_EQUAL("1.000000,vcan0,0x120,RideHeight_FL,8,1,1,first,NotAvailable,NotAvailable", head(p.row(logged(na)), 10).c_str());
+  STRCMP_EQUAL("1.000000,vcan0,0x120,RideHeight_FL,8,1,1,first,NotAvailable,NotAvailable",
+               head(p.row(logged(na)), 10).c_str());
 }
 
 TEST(FrameDecoder, SelectionsKeepTheirRowsAndColumns) {
@@ -258,21 +280,25 @@ TEST(FrameDecoder, SelectionsKeepTheirRowsAndColumns) {
   kingpin::host::DecodeSelection sel;
   sel.messages = {"Mixed", "0x105"};
   FrameDecoder m(dbc, sel);
-  STRCMP_EQUAL("timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Sel,Lo,Hi,Mixed.counter,"
-               "Counted.Counter,CRC",
-               m.header().c_str());
-  STRCMP_EQUAL("1.0,can0,0x100,Mixed,8,,,,1,-1,,42,,", m.row(bytes_frame(0x100, {0x01, 0xFF, 0, 0, 0, 0, 0, 0x2A})).c_str());
+  STRCMP_EQUAL(
+      "timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Sel,Lo,Hi,Mixed.counter,"
+      "Counted.Counter,CRC",
+      m.header().c_str());
+  STRCMP_EQUAL("1.0,can0,0x100,Mixed,8,,,,1,-1,,42,,",
+               m.row(bytes_frame(0x100, {0x01, 0xFF, 0, 0, 0, 0, 0, 0x2A})).c_str());
   std::string out;
   CHECK_FALSE(m.append_row(bytes_frame(0x101, {1, 2, 3, 4, 5, 6, 7, 8}), out));  // another message
-  CHECK_FALSE(m.append_row(bytes_frame(0x7FF, {1}), out));                        // an unknown ID
+  CHECK_FALSE(m.append_row(bytes_frame(0x7FF, {1}), out));                       // an unknown ID
   CHECK(out.empty());
   LONGS_EQUAL(3, m.stats().frames);
   LONGS_EQUAL(1, m.stats().rows);
   sel = {};
   sel.signals = {"U", "Mixed.Lo"};
   FrameDecoder s(dbc, sel);
-  STRCMP_EQUAL("timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Lo,U", s.header().c_str());
-  STRCMP_EQUAL("1.0,can0,0x101,Wide,8,,,,,1", s.row(bytes_frame(0x101, {1, 0, 0, 0, 0, 0, 0, 0})).c_str());
+  STRCMP_EQUAL("timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Lo,U",
+               s.header().c_str());
+  STRCMP_EQUAL("1.0,can0,0x101,Wide,8,,,,,1",
+               s.row(bytes_frame(0x101, {1, 0, 0, 0, 0, 0, 0, 0})).c_str());
   STRCMP_EQUAL("", s.row(bytes_frame(0x102, {1, 0, 0, 0, 0, 0, 0, 0})).c_str());
   // A name the DBC lacks is an error, not an empty column.
   sel = {};
@@ -301,7 +327,8 @@ TEST(FrameDecoder, AliveCountersArePerInterfaceAndId) {
   STRCMP_EQUAL("jumped 1", field(d.row(on("can1", 8)), 7).c_str());
   STRCMP_EQUAL("ok", field(d.row(on("can0", 7)), 7).c_str());
   // Another ID on can0 has its own sequence still.
-  STRCMP_EQUAL("first", field(d.row(logged(fake_bus::ref_sensor_frame(0x121, 0, 0, 7))), 7).c_str());
+  STRCMP_EQUAL("first",
+               field(d.row(logged(fake_bus::ref_sensor_frame(0x121, 0, 0, 7))), 7).c_str());
   LONGS_EQUAL(1, d.stats().repeated);
   LONGS_EQUAL(1, d.stats().jumps);
 }
@@ -311,26 +338,31 @@ TEST(FrameDecoder, AliveCountersArePerInterfaceAndId) {
 TEST(FrameDecoder, MessagesSelectsStandardAndExtendedIdsApart) {
   const DbcFile dbc = kingpin::host::parse_dbc(
       "BO_ 288 Std: 1 A\n SG_ S : 0|8@1+ (1,0) [0|0] \"\" A\n"
-      "BO_ 2147483936 Ext: 1 A\n SG_ E : 0|8@1+ (1,0) [0|0] \"\" A\n"  // extended 0x120
+      "BO_ 2147483936 Ext: 1 A\n SG_ E : 0|8@1+ (1,0) [0|0] \"\" A\n"   // extended 0x120
       "BO_ 2147549183 Big: 1 A\n SG_ B : 0|8@1+ (1,0) [0|0] \"\" A\n",  // extended 0xFFFF
       "s.dbc");
   LONGS_EQUAL(0, dbc.warnings.size());
   const auto header_for = [&](const std::string& want) {
     kingpin::host::DecodeSelection sel;
     sel.messages = {want};
-    return FrameDecoder(dbc, sel).header().substr(std::string(kingpin::host::kFixedColumns[0]).size());
+    return FrameDecoder(dbc, sel).header().substr(
+        std::string(kingpin::host::kFixedColumns[0]).size());
   };
   const std::string fixed = ",interface,id,message,dlc,crc_ok,counter,counter_status,";
-  for (const char* standard : {"0x120", "288", "0X120"}) STRCMP_EQUAL((fixed + "S").c_str(), header_for(standard).c_str());
+  for (const char* standard : {"0x120", "288", "0X120"})
+    STRCMP_EQUAL((fixed + "S").c_str(), header_for(standard).c_str());
   for (const char* extended : {"0x120x", "288x", "00000120", "0x120X", "2147483936"})
     STRCMP_EQUAL((fixed + "E").c_str(), header_for(extended).c_str());
   // Beyond 11 bits an ID can only be extended, however written.
-  for (const char* big : {"0xFFFF", "65535", "0000FFFF", "0xFFFFx"}) STRCMP_EQUAL((fixed + "B").c_str(), header_for(big).c_str());
+  for (const char* big : {"0xFFFF", "65535", "0000FFFF", "0xFFFFx"})
+    STRCMP_EQUAL((fixed + "B").c_str(), header_for(big).c_str());
   kingpin::host::DecodeSelection sel;
   sel.messages = {"0x12G"};
-  STRCMP_EQUAL("--messages: '0x12G' is not a CAN ID (0x120 or 288 for a standard ID; 0x120x, 288x or candump's 00000120 "
-               "for an extended one)",
-               error_of(dbc, sel).c_str());
+  STRCMP_EQUAL(
+      "--messages: '0x12G' is not a CAN ID (0x120 or 288 for a standard ID; 0x120x, 288x or "
+      "candump's 00000120 "
+      "for an extended one)",
+      error_of(dbc, sel).c_str());
   sel.messages = {"0x20000000"};
   CHECK(error_of(dbc, sel).find("is not a CAN ID") != std::string::npos);
   sel.messages = {"0x121x"};
@@ -340,7 +372,8 @@ TEST(FrameDecoder, MessagesSelectsStandardAndExtendedIdsApart) {
 // Error frames' IDs in one format, 8 digits: the error class candump -e
 // logs, 0 where the log gives none (ASC's ErrorFrame once read 0x000).
 TEST(FrameDecoder, ErrorFramesHaveOneIdFormat) {
-  std::istringstream asc("date Tue Nov 14 22:13:20 2023\nbase hex  timestamps absolute\n   0.400000 1  ErrorFrame\n");
+  std::istringstream asc(
+      "date Tue Nov 14 22:13:20 2023\nbase hex  timestamps absolute\n   0.400000 1  ErrorFrame\n");
   std::istringstream candump("(1.000000) vcan0 20000080#0000000000000000\n");
   kingpin::host::CandumpReader asc_reader(asc, "e.asc");
   kingpin::host::CandumpReader candump_reader(candump, "e.log");
@@ -365,31 +398,38 @@ TEST(FrameDecoder, LongNamesFromSystemLongSymbolAttributes) {
       "BA_DEF_ SG_ \"SystemSignalLongSymbol\" STRING ;\n"
       "BA_DEF_DEF_ \"SystemMessageLongSymbol\" \"\";\n"
       "BA_DEF_DEF_ \"SystemSignalLongSymbol\" \"\";\n"
-      "BA_ \"SystemMessageLongSymbol\" BO_ 288 \"Engine_Status_Message_Name_Cut_At_32_Characters\";\n"
-      "BA_ \"SystemSignalLongSymbol\" SG_ 288 Selector_Signal_Name_Is_Cut_At_3 \"Selector_Signal_Name_Is_Cut_At_32_Characters\";\n"
+      "BA_ \"SystemMessageLongSymbol\" BO_ 288 "
+      "\"Engine_Status_Message_Name_Cut_At_32_Characters\";\n"
+      "BA_ \"SystemSignalLongSymbol\" SG_ 288 Selector_Signal_Name_Is_Cut_At_3 "
+      "\"Selector_Signal_Name_Is_Cut_At_32_Characters\";\n"
       "VAL_ 288 Selector_Signal_Name_Is_Cut_At_3 1 \"One\" ;\n",
       "l.dbc");
   LONGS_EQUAL(0, dbc.warnings.size());
   kingpin::host::DecodeSelection sel;
   sel.choices = true;
   FrameDecoder d(dbc, sel);
-  STRCMP_EQUAL("timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,"
-               "Selector_Signal_Name_Is_Cut_At_32_Characters,Torque",
-               d.header().c_str());
+  STRCMP_EQUAL(
+      "timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,"
+      "Selector_Signal_Name_Is_Cut_At_32_Characters,Torque",
+      d.header().c_str());
   STRCMP_EQUAL("1.0,can0,0x120,Engine_Status_Message_Name_Cut_At_32_Characters,2,,,,One,7",
                d.row(bytes_frame(0x120, {1, 7})).c_str());
   // Selections go by the names the CSV shows.
   sel.messages = {"Engine_Status_Message_Name_Cut_At_32_Characters"};
   sel.signals = {"Selector_Signal_Name_Is_Cut_At_32_Characters"};
-  STRCMP_EQUAL("timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Selector_Signal_Name_Is_Cut_At_32_Characters",
-               FrameDecoder(dbc, sel).header().c_str());
+  STRCMP_EQUAL(
+      "timestamp,interface,id,message,dlc,crc_ok,counter,counter_status,Selector_Signal_Name_Is_"
+      "Cut_At_32_Characters",
+      FrameDecoder(dbc, sel).header().c_str());
   // A long name must be a DBC identifier too.
   const DbcFile bad = kingpin::host::parse_dbc(
       "BO_ 288 M: 2 A\n SG_ S : 0|8@1+ (1,0) [0|0] \"\" A\n"
       "BA_ \"SystemSignalLongSymbol\" SG_ 288 S \"has space\";\n",
       "b.dbc");
   LONGS_EQUAL(1, bad.warnings.size());
-  STRCMP_EQUAL("b.dbc:3: message M (0x120): signal S: its long name (SystemSignalLongSymbol) 'has space' is not a DBC "
-               "identifier ([A-Za-z_][A-Za-z0-9_]*); its frames are listed, not decoded",
-               bad.warnings[0].c_str());
+  STRCMP_EQUAL(
+      "b.dbc:3: message M (0x120): signal S: its long name (SystemSignalLongSymbol) 'has space' is "
+      "not a DBC "
+      "identifier ([A-Za-z_][A-Za-z0-9_]*); its frames are listed, not decoded",
+      bad.warnings[0].c_str());
 }

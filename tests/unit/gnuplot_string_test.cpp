@@ -33,7 +33,8 @@ std::string gnuplot_prints(const std::string& literal) {
   char* argv[] = {program.data(), argument.data(), nullptr};
   pid_t pid = 0;
   int status = 0;
-  if (posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv, environ) != 0) FAIL("cannot start gnuplot");
+  if (posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv, environ) != 0)
+    FAIL("cannot start gnuplot");
   waitpid(pid, &status, 0);
   CHECK_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   std::ifstream in(printed, std::ios::binary);

@@ -2,9 +2,9 @@
 // examples/fs_front.toml as the host converts it, geometry and table domain
 // alike, so the on-target runs use a real corner and the host can rebuild
 // the same tables from the file.
+#include "calibration/host_tables.hpp"
 #include "common/fixed_convert.hpp"
 #include "model/geometry_file.hpp"
-#include "calibration/host_tables.hpp"
 #include "target/default_geometry.hpp"
 #include "target/lock25_geometry.hpp"
 
@@ -24,7 +24,8 @@ void check_same(const kingpin::Vec3<kingpin::fixed::Fixed>& a,
 // Every field of a corner the target programs build in, bit for bit.
 template <typename Corner>
 void check_same_corner(const Corner& file, const Corner& built_in) {
-  for (const kingpin::PointInfo& p : kingpin::kPoints) check_same(file.points.at(p.id), built_in.points.at(p.id));
+  for (const kingpin::PointInfo& p : kingpin::kPoints)
+    check_same(file.points.at(p.id), built_in.points.at(p.id));
   check_same(file.spin_axis, built_in.spin_axis);
   check_same(file.rack_axis, built_in.rack_axis);
   LONGLONGS_EQUAL(file.wheel_radius.raw(), built_in.wheel_radius.raw());
@@ -35,7 +36,8 @@ void check_same_corner(const Corner& file, const Corner& built_in) {
   CHECK(file.damper_carrier == built_in.damper_carrier);
 }
 
-void check_same_domain(const kingpin::tables::Domain& file, const kingpin::tables::Domain& built_in) {
+void check_same_domain(const kingpin::tables::Domain& file,
+                       const kingpin::tables::Domain& built_in) {
   LONGLONGS_EQUAL(file.travel_min.raw(), built_in.travel_min.raw());
   LONGLONGS_EQUAL(file.travel_max.raw(), built_in.travel_max.raw());
   LONGLONGS_EQUAL(file.rack_min.raw(), built_in.rack_min.raw());
@@ -50,7 +52,8 @@ kingpin::host::LoadedCorner default_file() {
 }  // namespace
 
 TEST(GoldenGeometry, IsTheDefaultExampleInFixedPoint) {
-  check_same_corner(kingpin::host::to_fixed(default_file().design.geometry), default_corner::geometry());
+  check_same_corner(kingpin::host::to_fixed(default_file().design.geometry),
+                    default_corner::geometry());
 }
 
 TEST(GoldenGeometry, HasTheDefaultExamplesTableDomain) {

@@ -169,7 +169,8 @@ static_assert(kingpin::detail::line_direction<Fixed>({f(1), f(2), f(3)}).b == f(
 static_assert(kingpin::detail::substeps_for<Fixed>({Fixed(), Fixed()}, {f(9), f(1)}) == 5);
 static_assert(kingpin::Half<Fixed>::of(f(3)) == Fixed::from_ratio(3, 2));
 constexpr Vec3<Fixed> damper_end() {
-  Linkage<Fixed> k = kLinkage;  // the arm point at the lower ball joint: LBJ - front in the arm's basis
+  Linkage<Fixed> k =
+      kLinkage;  // the arm point at the lower ball joint: LBJ - front in the arm's basis
   k.damper_arm = {f(1), f(1), Fixed(), Fixed(), f(1), Fixed()};
   return kingpin::damper_arm_point(k, kDesign);
 }

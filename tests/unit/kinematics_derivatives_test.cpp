@@ -8,12 +8,12 @@
 #include "common/fixed_convert.hpp"
 #include "common/math_double.hpp"
 #include "fixed/fixed_math.hpp"
-#include "kinematics/make_linkage.hpp"
-#include "kinematics/travel_rate.hpp"
 #include "kinematics/alignment_rate.hpp"
+#include "kinematics/make_linkage.hpp"
 #include "kinematics/pose_rates.hpp"
-#include "support/fixed_helpers.hpp"
+#include "kinematics/travel_rate.hpp"
 #include "support/exact_oracle.hpp"
+#include "support/fixed_helpers.hpp"
 #include "support/test_geometries.hpp"
 
 #include "CppUTest/TestHarness.h"
@@ -28,8 +28,9 @@ double damper_length(const oracle::ExactOracle& o, const CornerGeometry<double>&
                      const oracle::Solution& s) {
   CHECK(s.solved);
   const kingpin::Vec3<double> arm =
-      g.damper_carrier == kingpin::Body::lower_arm ? o.on_lower_arm(g.points.at(kingpin::PointId::damper_arm_point), s.pose)
-                                                : o.on_upper_arm(g.points.at(kingpin::PointId::damper_arm_point), s.pose);
+      g.damper_carrier == kingpin::Body::lower_arm
+          ? o.on_lower_arm(g.points.at(kingpin::PointId::damper_arm_point), s.pose)
+          : o.on_upper_arm(g.points.at(kingpin::PointId::damper_arm_point), s.pose);
   return geometries::distance(arm, g.points.at(kingpin::PointId::damper_chassis));
 }
 
@@ -44,7 +45,8 @@ void check_motion_ratio(const CornerGeometry<double>& g) {
     CHECK(s.report.status == kingpin::SolveStatus::ok);
     CHECK(s.c.motion_ratio.present);
     const double fd = (damper_length(o, g, o.solve(t[0] + h, t[1])) -
-                       damper_length(o, g, o.solve(t[0] - h, t[1]))) / (2.0 * h);
+                       damper_length(o, g, o.solve(t[0] - h, t[1]))) /
+                      (2.0 * h);
     DOUBLES_EQUAL(fd, s.c.motion_ratio.a, 1e-6);
   }
 }
@@ -77,11 +79,12 @@ TEST(KinematicsDerivatives, CamberGainMatchesOracle) {
   const double h = 0.5;
   for (int i = -2; i <= 2; ++i) {
     const double travel = 25.0 * i;
-    const double solver =
-        (geometries::solve_from_design(k, travel + h, 0.0).c.camber_deg -
-         geometries::solve_from_design(k, travel - h, 0.0).c.camber_deg) / (2.0 * h);
-    const double exact = (o.solve(travel + h, 0.0).angles.camber_deg -
-                          o.solve(travel - h, 0.0).angles.camber_deg) / (2.0 * h);
+    const double solver = (geometries::solve_from_design(k, travel + h, 0.0).c.camber_deg -
+                           geometries::solve_from_design(k, travel - h, 0.0).c.camber_deg) /
+                          (2.0 * h);
+    const double exact =
+        (o.solve(travel + h, 0.0).angles.camber_deg - o.solve(travel - h, 0.0).angles.camber_deg) /
+        (2.0 * h);
     DOUBLES_EQUAL(exact, solver, 1e-8);
     // Shorter upper arm: the wheel leans in (camber goes negative) in bump.
     CHECK(solver < 0.0);
@@ -109,7 +112,9 @@ void check_contact_point_rate(const CornerGeometry<double>& g) {
   }
 }
 
-TEST(KinematicsDerivatives, ContactPointRateFsFront) { check_contact_point_rate(geometries::fs_front()); }
+TEST(KinematicsDerivatives, ContactPointRateFsFront) {
+  check_contact_point_rate(geometries::fs_front());
+}
 
 TEST(KinematicsDerivatives, ContactPointRateRearLike) {
   check_contact_point_rate(geometries::rear_like());
@@ -140,14 +145,16 @@ TEST(KinematicsDerivatives, PoseRatesMatchTheOracle) {
       CHECK(kingpin::pose_rates(kf, pf, kingpin::host::to_fixed(t[1]), ft, &fr));
       const oracle::Solution tp = o.solve(t[0] + h, t[1]), tm = o.solve(t[0] - h, t[1]);
       const oracle::Solution rp = o.solve(t[0], t[1] + h), rm = o.solve(t[0], t[1] - h);
-      const kingpin::Vec3<double> want[6] = {
-          (1.0 / (2 * h)) * (tp.pose.ubj - tm.pose.ubj), (1.0 / (2 * h)) * (tp.pose.lbj - tm.pose.lbj),
-          (1.0 / (2 * h)) * (tp.pose.tro - tm.pose.tro), (1.0 / (2 * h)) * (rp.pose.ubj - rm.pose.ubj),
-          (1.0 / (2 * h)) * (rp.pose.lbj - rm.pose.lbj), (1.0 / (2 * h)) * (rp.pose.tro - rm.pose.tro)};
+      const kingpin::Vec3<double> want[6] = {(1.0 / (2 * h)) * (tp.pose.ubj - tm.pose.ubj),
+                                             (1.0 / (2 * h)) * (tp.pose.lbj - tm.pose.lbj),
+                                             (1.0 / (2 * h)) * (tp.pose.tro - tm.pose.tro),
+                                             (1.0 / (2 * h)) * (rp.pose.ubj - rm.pose.ubj),
+                                             (1.0 / (2 * h)) * (rp.pose.lbj - rm.pose.lbj),
+                                             (1.0 / (2 * h)) * (rp.pose.tro - rm.pose.tro)};
       const kingpin::Vec3<double> got[6] = {per_travel.ubj, per_travel.lbj, per_travel.tro,
                                             per_rack.ubj,   per_rack.lbj,   per_rack.tro};
       const kingpin::Vec3<kingpin::fixed::Fixed> got_fixed[6] = {ft.ubj, ft.lbj, ft.tro,
-                                                                fr.ubj, fr.lbj, fr.tro};
+                                                                 fr.ubj, fr.lbj, fr.tro};
       for (int i = 0; i < 6; ++i) {
         CHECK(geometries::distance(want[i], got[i]) < 1e-6);
         CHECK(geometries::distance(want[i], kingpin::host::to_double(got_fixed[i])) < 1e-5);
@@ -171,8 +178,9 @@ TEST(KinematicsDerivatives, AlignmentRatesMatchCentralDifferences) {
           kingpin::GeometryFault::none);
     const double h = 1e-3;
     const double targets[][2] = {{-50, -18}, {-20, 15}, {0, 0}, {25, -10}, {55, 20}};
-    auto values = [](const kingpin::Alignment<double>& a, double (&v)[6]) {
-      const double all[6] = {a.camber_deg, a.toe_deg, a.caster_deg, a.kpi_deg, a.scrub_mm, a.trail_mm};
+    auto values = [](const kingpin::Alignment<double>& a, double(&v)[6]) {
+      const double all[6] = {a.camber_deg, a.toe_deg,  a.caster_deg,
+                             a.kpi_deg,    a.scrub_mm, a.trail_mm};
       for (int q = 0; q < 6; ++q) v[q] = all[q];
     };
     for (const auto& t : targets) {
@@ -193,7 +201,8 @@ TEST(KinematicsDerivatives, AlignmentRatesMatchCentralDifferences) {
             kingpin::alignment_rate(k, s.pose, axis == 0 ? per_travel : per_rack);
         const kingpin::AlignmentRate<kingpin::fixed::Fixed> rf =
             kingpin::alignment_rate(kf, pf, axis == 0 ? ft : fr);
-        const double got[6] = {rd.camber_deg, rd.toe_deg, rd.caster_deg, rd.kpi_deg, rd.scrub_mm, rd.trail_mm};
+        const double got[6] = {rd.camber_deg, rd.toe_deg,  rd.caster_deg,
+                               rd.kpi_deg,    rd.scrub_mm, rd.trail_mm};
         const kingpin::fixed::Fixed gotf[6] = {rf.camber_deg, rf.toe_deg,  rf.caster_deg,
                                                rf.kpi_deg,    rf.scrub_mm, rf.trail_mm};
         for (int q = 0; q < 6; ++q) {

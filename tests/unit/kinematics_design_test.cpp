@@ -17,8 +17,7 @@ TEST_GROUP(KinematicsDesign) {
   kingpin::Linkage<double> k{};
   geometries::Solved s{};
   void setup() override {
-    CHECK(kingpin::make_linkage(geometries::fs_front(), k).fault ==
-          kingpin::GeometryFault::none);
+    CHECK(kingpin::make_linkage(geometries::fs_front(), k).fault == kingpin::GeometryFault::none);
     s = geometries::solve_from_design(k, 0.0, 0.0);
   }
 };

@@ -29,9 +29,7 @@ void expect(const CornerGeometry<double>& g, GeometryFault f, PointId a, PointId
 
 }  // namespace
 
-TEST_GROUP(KinematicsGeometryFault) {
-  CornerGeometry<double> g = geometries::fs_front();
-};
+TEST_GROUP(KinematicsGeometryFault) { CornerGeometry<double> g = geometries::fs_front(); };
 
 TEST(KinematicsGeometryFault, TestGeometriesAreValid) {
   LONGS_EQUAL(0, static_cast<int>(check(geometries::fs_front()).fault));
@@ -42,8 +40,7 @@ TEST(KinematicsGeometryFault, TestGeometriesAreValid) {
 TEST(KinematicsGeometryFault, CoincidentPointsNameThePair) {
   g.points.at(kingpin::PointId::tie_rod_outer) = g.points.at(kingpin::PointId::upper_ball_joint);
   g.points.at(kingpin::PointId::tie_rod_outer).x += 0.0005;  // closer than min_separation
-  expect(g, GeometryFault::coincident_points, PointId::upper_ball_joint,
-         PointId::tie_rod_outer);
+  expect(g, GeometryFault::coincident_points, PointId::upper_ball_joint, PointId::tie_rod_outer);
   DOUBLES_EQUAL(0.0005, check(g).value, 1e-12);
   g = geometries::fs_front();
   g.points.at(kingpin::PointId::lower_rear) = g.points.at(kingpin::PointId::lower_front);
@@ -54,19 +51,16 @@ TEST(KinematicsGeometryFault, BallJointOnItsAxis) {
   // Midpoint of the pivots: on the axis, clear of every other point.
   const kingpin::Vec3<double> mid = {-330, 285, -10};
   g.points.at(kingpin::PointId::upper_ball_joint) = mid;
-  expect(g, GeometryFault::ball_joint_on_axis, PointId::upper_ball_joint,
-         PointId::upper_front);
+  expect(g, GeometryFault::ball_joint_on_axis, PointId::upper_ball_joint, PointId::upper_front);
   g = geometries::fs_front();
   g.points.at(kingpin::PointId::lower_ball_joint) = {-360, 122.5, -5};
-  expect(g, GeometryFault::ball_joint_on_axis, PointId::lower_ball_joint,
-         PointId::lower_front);
+  expect(g, GeometryFault::ball_joint_on_axis, PointId::lower_ball_joint, PointId::lower_front);
 }
 
 TEST(KinematicsGeometryFault, TieRodOuterOnTheKingpinAxis) {
   // LBJ + 0.4 k, k = (-15, 205, -15).
   g.points.at(kingpin::PointId::tie_rod_outer) = {-26, 197, -1};
-  expect(g, GeometryFault::upright_degenerate, PointId::tie_rod_outer,
-         PointId::upper_ball_joint);
+  expect(g, GeometryFault::upright_degenerate, PointId::tie_rod_outer, PointId::upper_ball_joint);
 }
 
 TEST(KinematicsGeometryFault, SteeringAxisDownward) {
@@ -100,15 +94,13 @@ TEST(KinematicsGeometryFault, BadTrack) {
 
 TEST(KinematicsGeometryFault, ContactPointOffOrigin) {
   g.points.at(kingpin::PointId::wheel_centre).x += 5.0;
-  expect(g, GeometryFault::contact_point_off_origin, PointId::wheel_centre,
-         PointId::wheel_centre);
+  expect(g, GeometryFault::contact_point_off_origin, PointId::wheel_centre, PointId::wheel_centre);
   DOUBLES_EQUAL(5.0, check(g).value, 1e-9);
 }
 
 TEST(KinematicsGeometryFault, DamperOfZeroLength) {
   g.points.at(kingpin::PointId::damper_arm_point) = g.points.at(kingpin::PointId::damper_chassis);
-  expect(g, GeometryFault::damper_degenerate, PointId::damper_chassis,
-         PointId::damper_arm_point);
+  expect(g, GeometryFault::damper_degenerate, PointId::damper_chassis, PointId::damper_arm_point);
   g.has_damper = false;  // ignored when absent
   LONGS_EQUAL(0, static_cast<int>(check(g).fault));
 }
@@ -122,7 +114,7 @@ TEST(KinematicsGeometryFault, DesignLocked) {
 // too, but make_linkage() only checks the damper's length. Enable this when
 // the check exists (or drop it with the comment).
 TEST(KinematicsGeometryFault, DamperArmPointOnThePivotAxis) {
-  g.points.at(kingpin::PointId::damper_arm_point) = {-360, 122.5, -5};  // midpoint of the lower pivots
-  expect(g, GeometryFault::damper_degenerate, PointId::damper_arm_point,
-         PointId::lower_front);
+  g.points.at(kingpin::PointId::damper_arm_point) = {-360, 122.5,
+                                                     -5};  // midpoint of the lower pivots
+  expect(g, GeometryFault::damper_degenerate, PointId::damper_arm_point, PointId::lower_front);
 }

@@ -17,8 +17,8 @@ using kingpin::Vec3;
 namespace {
 
 // Signed distance of q from the plane through a, b, c.
-double plane_distance(const Vec3<double>& a, const Vec3<double>& b,
-                      const Vec3<double>& c, const Vec3<double>& q) {
+double plane_distance(const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& c,
+                      const Vec3<double>& q) {
   const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
   const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
   const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
@@ -38,12 +38,24 @@ void check_centres(const kingpin::CornerGeometry<double>& g) {
     const Vec3<double>& cp = s.c.contact_point;
     CHECK(s.c.front_view_ic.present);
     const Vec3<double> fv = {s.c.front_view_ic.a, s.c.front_view_ic.b, cp.z};
-    DOUBLES_EQUAL(0.0, plane_distance(h.at(kingpin::PointId::upper_front), h.at(kingpin::PointId::upper_rear), s.c.ubj, fv), 1e-6);
-    DOUBLES_EQUAL(0.0, plane_distance(h.at(kingpin::PointId::lower_front), h.at(kingpin::PointId::lower_rear), s.c.lbj, fv), 1e-6);
+    DOUBLES_EQUAL(0.0,
+                  plane_distance(h.at(kingpin::PointId::upper_front),
+                                 h.at(kingpin::PointId::upper_rear), s.c.ubj, fv),
+                  1e-6);
+    DOUBLES_EQUAL(0.0,
+                  plane_distance(h.at(kingpin::PointId::lower_front),
+                                 h.at(kingpin::PointId::lower_rear), s.c.lbj, fv),
+                  1e-6);
     CHECK(s.c.side_view_ic.present);
     const Vec3<double> sv = {cp.x, s.c.side_view_ic.b, s.c.side_view_ic.a};
-    DOUBLES_EQUAL(0.0, plane_distance(h.at(kingpin::PointId::upper_front), h.at(kingpin::PointId::upper_rear), s.c.ubj, sv), 1e-6);
-    DOUBLES_EQUAL(0.0, plane_distance(h.at(kingpin::PointId::lower_front), h.at(kingpin::PointId::lower_rear), s.c.lbj, sv), 1e-6);
+    DOUBLES_EQUAL(0.0,
+                  plane_distance(h.at(kingpin::PointId::upper_front),
+                                 h.at(kingpin::PointId::upper_rear), s.c.ubj, sv),
+                  1e-6);
+    DOUBLES_EQUAL(0.0,
+                  plane_distance(h.at(kingpin::PointId::lower_front),
+                                 h.at(kingpin::PointId::lower_rear), s.c.lbj, sv),
+                  1e-6);
     // Roll centre: (-track/2, CP_y + rc) collinear with CP and the IC.
     CHECK(s.c.roll_centre.present);
     const double rx = -g.track / 2.0 - cp.x;

@@ -37,9 +37,11 @@ void check_rigid(const CornerGeometry<double>& g) {
   kingpin::Linkage<double> k{};
   CHECK(kingpin::make_linkage(g, k).fault == kingpin::GeometryFault::none);
   const kingpin::Hardpoints<double>& h = g.points;
-  const Vec3<double> upright[4] = {h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::lower_ball_joint),
-                                   h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::wheel_centre)};
-  const double s_k = angle_deg(g.spin_axis, minus(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::lower_ball_joint)));
+  const Vec3<double> upright[4] = {
+      h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::lower_ball_joint),
+      h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::wheel_centre)};
+  const double s_k = angle_deg(g.spin_axis, minus(h.at(kingpin::PointId::upper_ball_joint),
+                                                  h.at(kingpin::PointId::lower_ball_joint)));
   for (const auto& t : kTargets) {
     const geometries::Solved s = geometries::solve_from_design(k, t[0], t[1]);
     CHECK(s.report.status == kingpin::SolveStatus::ok);
@@ -51,11 +53,21 @@ void check_rigid(const CornerGeometry<double>& g) {
     const Vec3<double> tri = {h.at(kingpin::PointId::tie_rod_inner).x + t[1] * g.rack_axis.x,
                               h.at(kingpin::PointId::tie_rod_inner).y + t[1] * g.rack_axis.y,
                               h.at(kingpin::PointId::tie_rod_inner).z + t[1] * g.rack_axis.z};
-    DOUBLES_EQUAL(distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_front)), distance(s.c.ubj, h.at(kingpin::PointId::upper_front)), kLengthTol);
-    DOUBLES_EQUAL(distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_rear)), distance(s.c.ubj, h.at(kingpin::PointId::upper_rear)), kLengthTol);
-    DOUBLES_EQUAL(distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_front)), distance(s.c.lbj, h.at(kingpin::PointId::lower_front)), kLengthTol);
-    DOUBLES_EQUAL(distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_rear)), distance(s.c.lbj, h.at(kingpin::PointId::lower_rear)), kLengthTol);
-    DOUBLES_EQUAL(distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::tie_rod_inner)), distance(s.c.tro, tri), kLengthTol);
+    DOUBLES_EQUAL(
+        distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_front)),
+        distance(s.c.ubj, h.at(kingpin::PointId::upper_front)), kLengthTol);
+    DOUBLES_EQUAL(
+        distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_rear)),
+        distance(s.c.ubj, h.at(kingpin::PointId::upper_rear)), kLengthTol);
+    DOUBLES_EQUAL(
+        distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_front)),
+        distance(s.c.lbj, h.at(kingpin::PointId::lower_front)), kLengthTol);
+    DOUBLES_EQUAL(
+        distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_rear)),
+        distance(s.c.lbj, h.at(kingpin::PointId::lower_rear)), kLengthTol);
+    DOUBLES_EQUAL(
+        distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::tie_rod_inner)),
+        distance(s.c.tro, tri), kLengthTol);
     DOUBLES_EQUAL(h.at(kingpin::PointId::wheel_centre).y + t[0], s.c.wheel_centre.y, kLengthTol);
     // The spin axis stays a unit vector at a fixed angle to the kingpin.
     const Vec3<double> spin = kingpin::spin_axis_of(k, s.pose);
@@ -66,8 +78,8 @@ void check_rigid(const CornerGeometry<double>& g) {
 
 // A ball joint on its arm's circle: fixed distance to both pivots and a
 // fixed projection onto the pivot axis.
-void check_circle(const Vec3<double>& front, const Vec3<double>& rear,
-                  const Vec3<double>& design, const Vec3<double>& now) {
+void check_circle(const Vec3<double>& front, const Vec3<double>& rear, const Vec3<double>& design,
+                  const Vec3<double>& now) {
   const Vec3<double> axis = minus(rear, front);
   const double n = std::sqrt(dot3(axis, axis));
   DOUBLES_EQUAL(distance(design, front), distance(now, front), kLengthTol);
@@ -92,7 +104,9 @@ TEST(KinematicsInvariants, BallJointsStayOnTheirCircles) {
   for (const auto& t : kTargets) {
     const geometries::Solved s = geometries::solve_from_design(k, t[0], t[1]);
     CHECK(s.report.status == kingpin::SolveStatus::ok);
-    check_circle(h.at(kingpin::PointId::upper_front), h.at(kingpin::PointId::upper_rear), h.at(kingpin::PointId::upper_ball_joint), s.c.ubj);
-    check_circle(h.at(kingpin::PointId::lower_front), h.at(kingpin::PointId::lower_rear), h.at(kingpin::PointId::lower_ball_joint), s.c.lbj);
+    check_circle(h.at(kingpin::PointId::upper_front), h.at(kingpin::PointId::upper_rear),
+                 h.at(kingpin::PointId::upper_ball_joint), s.c.ubj);
+    check_circle(h.at(kingpin::PointId::lower_front), h.at(kingpin::PointId::lower_rear),
+                 h.at(kingpin::PointId::lower_ball_joint), s.c.lbj);
   }
 }

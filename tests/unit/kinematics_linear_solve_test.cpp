@@ -2,8 +2,8 @@
 // Gaussian elimination, and body coefficients in the basis (u, v, u x v).
 #include <cmath>
 
-#include "fixed/fixed_math.hpp"
 #include "common/math_double.hpp"
+#include "fixed/fixed_math.hpp"
 #include "kinematics/body_frame.hpp"
 #include "kinematics/linear_solve.hpp"
 #include "support/fixed_helpers.hpp"
@@ -229,9 +229,9 @@ TEST(KinematicsLinearSolve, BodyPointHeightGradient) {
     const Vec3<double> u = random_vec(-300.0, 300.0), v = random_vec(-300.0, 300.0);
     const Vec3<double> offset = random_vec(-200.0, 200.0);
     BodyCoefficients<double> c{};
-    if (!kingpin::body_coefficients(u, v, offset, 0.01, c,
-                                    i % 2 == 0 ? kingpin::BodyScale::length
-                                               : kingpin::BodyScale::unit))
+    if (!kingpin::body_coefficients(
+            u, v, offset, 0.01, c,
+            i % 2 == 0 ? kingpin::BodyScale::length : kingpin::BodyScale::unit))
       continue;
     const Vec3<double> none = {0, 0, 0};
     const Vec3<double> axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
@@ -243,20 +243,23 @@ TEST(KinematicsLinearSolve, BodyPointHeightGradient) {
     for (int a = 0; a < 3; ++a) {
       CHECK(gu[a] == kingpin::body_point_change(c, u, v, axes[a], none).y);
       CHECK(gv[a] == kingpin::body_point_change(c, u, v, none, axes[a]).y);
-      auto moved = [&](const Vec3<double>& d) {
-        return Vec3<double>{d.x * h, d.y * h, d.z * h};
-      };
+      auto moved = [&](const Vec3<double>& d) { return Vec3<double>{d.x * h, d.y * h, d.z * h}; };
       const double fu = (kingpin::body_point(c, u + moved(axes[a]), v).y -
-                         kingpin::body_point(c, u - moved(axes[a]), v).y) / (2 * h);
+                         kingpin::body_point(c, u - moved(axes[a]), v).y) /
+                        (2 * h);
       const double fv = (kingpin::body_point(c, u, v + moved(axes[a])).y -
-                         kingpin::body_point(c, u, v - moved(axes[a])).y) / (2 * h);
+                         kingpin::body_point(c, u, v - moved(axes[a])).y) /
+                        (2 * h);
       DOUBLES_EQUAL(fu, gu[a], 1e-7 * (1 + fabs(fu)));
       DOUBLES_EQUAL(fv, gv[a], 1e-7 * (1 + fabs(fv)));
     }
     // The same in fixed point, to the bit.
-    auto fx = [](const Vec3<double>& p) { return Vec3<Fixed>{fixed_of(p.x), fixed_of(p.y), fixed_of(p.z)}; };
-    const BodyCoefficients<Fixed> cf = {fixed_of(c.scale_u), fixed_of(c.scale_v), fixed_of(c.scale_w),
-                                        fixed_of(c.along_u), fixed_of(c.along_v), fixed_of(c.along_w)};
+    auto fx = [](const Vec3<double>& p) {
+      return Vec3<Fixed>{fixed_of(p.x), fixed_of(p.y), fixed_of(p.z)};
+    };
+    const BodyCoefficients<Fixed> cf = {fixed_of(c.scale_u), fixed_of(c.scale_v),
+                                        fixed_of(c.scale_w), fixed_of(c.along_u),
+                                        fixed_of(c.along_v), fixed_of(c.along_w)};
     const Vec3<Fixed> uf = fx(u), vf = fx(v), nf = fx(none);
     CHECK(kingpin::body_point_height(cf, uf, vf) == kingpin::body_point(cf, uf, vf).y);
     Vec3<Fixed> duf{}, dvf{};

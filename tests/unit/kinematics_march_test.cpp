@@ -32,12 +32,12 @@ void check_report(const SolveReport<double>& r) {
 // Far past the bump (droop) limit: the march stops with a failure status at
 // a travel the oracle can still reach, within one sub-step of the limit.
 // Marching on from there in 0.01 mm steps ends where the oracle's reach does.
-void check_unreachable(const kingpin::Linkage<double>& k,
-                       const kingpin::CornerGeometry<double>& g, double far) {
+void check_unreachable(const kingpin::Linkage<double>& k, const kingpin::CornerGeometry<double>& g,
+                       double far) {
   const oracle::ExactOracle o(g);
   Pose<double> pose = kingpin::design_pose(k);
-  const SolveReport<double> r = kingpin::march(k, pose, Target<double>{0.0, 0.0},
-                                               Target<double>{far, 0.0});
+  const SolveReport<double> r =
+      kingpin::march(k, pose, Target<double>{0.0, 0.0}, Target<double>{far, 0.0});
   CHECK(r.status != SolveStatus::ok);
   const double substep = std::fabs(far) / kingpin::kMaxSubsteps;
   const double dir = far > 0.0 ? 1.0 : -1.0;
@@ -113,8 +113,8 @@ TEST(KinematicsMarch, UnreachableDroop) { check_unreachable(k, g, -1000.0); }
 
 TEST(KinematicsMarch, UnreachableRack) {
   Pose<double> pose = kingpin::design_pose(k);
-  const SolveReport<double> r = kingpin::march(k, pose, Target<double>{0.0, 0.0},
-                                               Target<double>{0.0, 1000.0});
+  const SolveReport<double> r =
+      kingpin::march(k, pose, Target<double>{0.0, 0.0}, Target<double>{0.0, 1000.0});
   CHECK(r.status != SolveStatus::ok);
   CHECK(oracle::ExactOracle(g).solve(0.0, r.reached.rack).solved);
 }

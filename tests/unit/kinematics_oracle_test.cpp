@@ -27,8 +27,7 @@ Linkage<double> linkage_of(const CornerGeometry<double>& g) {
   return k;
 }
 
-void check_agrees(const kingpin::Characteristics<double>& c,
-                  const oracle::Solution& o) {
+void check_agrees(const kingpin::Characteristics<double>& c, const oracle::Solution& o) {
   CHECK(o.solved);
   CHECK(c.residual_mm <= 1e-9);
   CHECK(distance(c.ubj, o.pose.ubj) <= kPosTol);
@@ -54,8 +53,7 @@ void check_grid_from_design(const CornerGeometry<double>& g) {
   const oracle::ExactOracle o(g);
   for (int i = 0; i <= 12; ++i)
     for (int j = 0; j <= 8; ++j) {
-      const geometries::Solved s =
-          geometries::solve_from_design(k, grid_travel(i), grid_rack(j));
+      const geometries::Solved s = geometries::solve_from_design(k, grid_travel(i), grid_rack(j));
       CHECK(s.report.status == kingpin::SolveStatus::ok);
       check_agrees(s.c, o.solve(grid_travel(i), grid_rack(j)));
     }
@@ -103,20 +101,39 @@ TEST(KinematicsOracle, OraclePosesCloseTheLinks) {
   const oracle::Solution s = o.solve(45.0, -15.0);
   CHECK(s.solved);
   const oracle::Pose& p = s.pose;
-  const kingpin::Vec3<double> tri = {h.at(kingpin::PointId::tie_rod_inner).x - 15.0 * g.rack_axis.x,
-                                     h.at(kingpin::PointId::tie_rod_inner).y - 15.0 * g.rack_axis.y,
-                                     h.at(kingpin::PointId::tie_rod_inner).z - 15.0 * g.rack_axis.z};
+  const kingpin::Vec3<double> tri = {
+      h.at(kingpin::PointId::tie_rod_inner).x - 15.0 * g.rack_axis.x,
+      h.at(kingpin::PointId::tie_rod_inner).y - 15.0 * g.rack_axis.y,
+      h.at(kingpin::PointId::tie_rod_inner).z - 15.0 * g.rack_axis.z};
   const double tol = 1e-10;
   DOUBLES_EQUAL(h.at(kingpin::PointId::wheel_centre).y + 45.0, p.wheel_centre.y, tol);
-  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_front)), distance(p.ubj, h.at(kingpin::PointId::upper_front)), tol);
-  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_rear)), distance(p.ubj, h.at(kingpin::PointId::upper_rear)), tol);
-  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_front)), distance(p.lbj, h.at(kingpin::PointId::lower_front)), tol);
-  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_rear)), distance(p.lbj, h.at(kingpin::PointId::lower_rear)), tol);
-  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::lower_ball_joint)), distance(p.ubj, p.lbj), tol);
-  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::upper_ball_joint)), distance(p.tro, p.ubj), tol);
-  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::lower_ball_joint)), distance(p.tro, p.lbj), tol);
-  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::tie_rod_inner)), distance(p.tro, tri), tol);
-  DOUBLES_EQUAL(distance(h.at(kingpin::PointId::wheel_centre), h.at(kingpin::PointId::lower_ball_joint)), distance(p.wheel_centre, p.lbj), tol);
+  DOUBLES_EQUAL(
+      distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_front)),
+      distance(p.ubj, h.at(kingpin::PointId::upper_front)), tol);
+  DOUBLES_EQUAL(
+      distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::upper_rear)),
+      distance(p.ubj, h.at(kingpin::PointId::upper_rear)), tol);
+  DOUBLES_EQUAL(
+      distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_front)),
+      distance(p.lbj, h.at(kingpin::PointId::lower_front)), tol);
+  DOUBLES_EQUAL(
+      distance(h.at(kingpin::PointId::lower_ball_joint), h.at(kingpin::PointId::lower_rear)),
+      distance(p.lbj, h.at(kingpin::PointId::lower_rear)), tol);
+  DOUBLES_EQUAL(
+      distance(h.at(kingpin::PointId::upper_ball_joint), h.at(kingpin::PointId::lower_ball_joint)),
+      distance(p.ubj, p.lbj), tol);
+  DOUBLES_EQUAL(
+      distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::upper_ball_joint)),
+      distance(p.tro, p.ubj), tol);
+  DOUBLES_EQUAL(
+      distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::lower_ball_joint)),
+      distance(p.tro, p.lbj), tol);
+  DOUBLES_EQUAL(
+      distance(h.at(kingpin::PointId::tie_rod_outer), h.at(kingpin::PointId::tie_rod_inner)),
+      distance(p.tro, tri), tol);
+  DOUBLES_EQUAL(
+      distance(h.at(kingpin::PointId::wheel_centre), h.at(kingpin::PointId::lower_ball_joint)),
+      distance(p.wheel_centre, p.lbj), tol);
 }
 
 TEST(KinematicsOracle, OracleFindsNoSolutionBeyondReach) {
@@ -126,13 +143,9 @@ TEST(KinematicsOracle, OracleFindsNoSolutionBeyondReach) {
   CHECK_FALSE(o.solve(0.0, 1000.0).solved);
 }
 
-TEST(KinematicsOracle, FsFrontGridFromDesign) {
-  check_grid_from_design(geometries::fs_front());
-}
+TEST(KinematicsOracle, FsFrontGridFromDesign) { check_grid_from_design(geometries::fs_front()); }
 
-TEST(KinematicsOracle, RearLikeGridFromDesign) {
-  check_grid_from_design(geometries::rear_like());
-}
+TEST(KinematicsOracle, RearLikeGridFromDesign) { check_grid_from_design(geometries::rear_like()); }
 
 TEST(KinematicsOracle, FsFrontWarmStartedSweep) { check_sweep(geometries::fs_front()); }
 

@@ -33,7 +33,7 @@ TEST(KinematicsParallelogram, CamberAndKpiStayPut) {
     const geometries::Solved s = geometries::solve_from_design(k, 10.0 * i, 0.0);
     CHECK(s.report.status == kingpin::SolveStatus::ok);
     DOUBLES_EQUAL(0.0, s.c.camber_deg, 1e-9);
-    DOUBLES_EQUAL(0.0, s.c.kpi_deg, 1e-9);   // upright stays vertical
+    DOUBLES_EQUAL(0.0, s.c.kpi_deg, 1e-9);  // upright stays vertical
     DOUBLES_EQUAL(0.0, s.c.toe_deg, 1e-9);
     DOUBLES_EQUAL(0.0, s.c.caster_deg, 1e-9);
   }
@@ -76,8 +76,7 @@ TEST(KinematicsParallelogram, UprightOnlyTranslates) {
   const kingpin::Hardpoints<double>& h = g.points;
   for (int i = -6; i <= 6; ++i) {
     const double travel = 10.0 * i;
-    const Vec3<double> shift = {std::sqrt(280.0 * 280.0 - travel * travel) - 280.0,
-                                travel, 0.0};
+    const Vec3<double> shift = {std::sqrt(280.0 * 280.0 - travel * travel) - 280.0, travel, 0.0};
     const geometries::Solved s = geometries::solve_from_design(k, travel, 0.0);
     const Vec3<double> moved[4] = {minus(s.c.ubj, h.at(kingpin::PointId::upper_ball_joint)),
                                    minus(s.c.lbj, h.at(kingpin::PointId::lower_ball_joint)),

@@ -23,9 +23,9 @@ namespace {
 constexpr uint32_t kConfig = 0x2F1;
 
 struct ConfigMsg {
-  int corner[4];       // ConfigFL..RR, 4 bits each from bit 0
-  int budget_use[4];   // BudgetUseFL..RR, 8 bits each from bit 16
-  int damper[4];       // DamperFL..RR, bits 52..55
+  int corner[4];      // ConfigFL..RR, 4 bits each from bit 0
+  int budget_use[4];  // BudgetUseFL..RR, 8 bits each from bit 16
+  int damper[4];      // DamperFL..RR, bits 52..55
   int counter;
 };
 
@@ -50,9 +50,7 @@ std::vector<CanFrame> frames_with_id(const Rig& rig, uint32_t id) {
 
 }  // namespace
 
-TEST_GROUP(ModuleConfig) {
-  Rig rig;
-};
+TEST_GROUP(ModuleConfig) { Rig rig; };
 
 // Every corner configured: no ModuleConfig at all, State as before.
 TEST(ModuleConfig, NotSentWhileEveryConfigurationWorked) {
@@ -88,8 +86,8 @@ TEST(ModuleConfig, NamesTheCornerThatFailed) {
     LONGS_EQUAL(fl_percent, m.budget_use[0]);
     LONGS_EQUAL(183, m.budget_use[1]);
     LONGS_EQUAL(rl_percent, m.budget_use[2]);
-    LONGS_EQUAL(255, m.budget_use[3]);  // no check to report
-    for (int c = 0; c < 4; ++c) LONGS_EQUAL(0, m.damper[c]);  // wheel-travel sensors
+    LONGS_EQUAL(255, m.budget_use[3]);                         // no check to report
+    for (int c = 0; c < 4; ++c) LONGS_EQUAL(0, m.damper[c]);   // wheel-travel sensors
     LONGS_EQUAL(4, fake_bus::decode_status(status[i]).state);  // ConfigFault, from the first
   }
   CHECK(fl_percent >= 1 && fl_percent <= 100);
@@ -108,13 +106,15 @@ TEST(ModuleConfig, FailedCornerIsNotAnswered) {
   LONGS_EQUAL(1, rig.module.counters().ignored);
   rig.run_ms(500);
   LONGS_EQUAL(0, rig.sink.count(fake_bus::id_of(fake_bus::kAlignment, Corner::fr)));
-  LONGS_EQUAL(rig.module.counters().rx, rig.module.counters().used + rig.module.counters().rejected());
+  LONGS_EQUAL(rig.module.counters().rx,
+              rig.module.counters().used + rig.module.counters().rejected());
 }
 
 // Percent rounds up (a check at 100.1 % of the budget must not read 100)
 // and saturates at 255, which also means "none".
 TEST(ModuleConfig, BudgetUseRoundsUpAndSaturates) {
-  const int cases[][2] = {{1001, 101}, {1000, 100}, {1, 1}, {0, 0}, {2539, 254}, {2541, 255}, {65534, 255}};
+  const int cases[][2] = {{1001, 101}, {1000, 100}, {1, 1},      {0, 0},
+                          {2539, 254}, {2541, 255}, {65534, 255}};
   for (const auto& c : cases) {
     Rig r;
     r.module.set_corner_fault(Corner::rl, CornerConfig::over_budget, static_cast<uint16_t>(c[0]));

@@ -196,7 +196,8 @@ TEST(ModuleFreshness, SilentSensorReportsAt10Hz) {
 TEST(ModuleFreshness, FreshSensorGetsNoTickFrames) {
   rig.travel(Corner::rl, 0.0);
   // RL every 10 ms for 300 ms: its only frames are the 30 answers, all valid.
-  const std::vector<Timed> rl = run_ticks(rig, 300, 10, 0x222, [&] { rig.travel(Corner::rl, 0.0); });
+  const std::vector<Timed> rl =
+      run_ticks(rig, 300, 10, 0x222, [&] { rig.travel(Corner::rl, 0.0); });
   LONGS_EQUAL(30, rl.size());
   for (const Timed& t : rl) CHECK(fake_bus::decode_alignment(t.f).valid);
   // Then silent: tick-made frames, invalid.

@@ -16,8 +16,8 @@
 
 using fake_bus::AlignmentMsg;
 using fake_bus::Rig;
-using fake_bus::SteeringMsg;
 using fake_bus::StatusMsg;
+using fake_bus::SteeringMsg;
 using kingpin::can::CanFrame;
 using kingpin::can::Corner;
 using kingpin::module::Counters;
@@ -141,7 +141,8 @@ TEST(ModuleRejection, BadCrc) {
     check_rejected(rig, f, &Counters::rejected_crc, "bit flip");
   }
   // A frame for another ID (FR's payload and CRC under FL's ID).
-  CanFrame other = fake_bus::ref_sensor_frame(0x121, fake_bus::raw_mm(40.0), 0, rig.next_counter(kFL));
+  CanFrame other =
+      fake_bus::ref_sensor_frame(0x121, fake_bus::raw_mm(40.0), 0, rig.next_counter(kFL));
   other.id = kFL;
   check_rejected(rig, other, &Counters::rejected_crc, "FR's CRC on FL");
   // The rack too: a bad rack frame does not move the rack.
@@ -187,8 +188,7 @@ TEST(ModuleRejection, NotAvailableTravelOrStatus) {
                  "Travel 0x8000");
   check_rejected(rig, next_frame(rig, kFL, fake_bus::raw_mm(40.0), 255),
                  &Counters::rejected_not_available, "SensorStatus 255");
-  check_rejected(rig, next_frame(rig, kFL, -32768, 255), &Counters::rejected_not_available,
-                 "both");
+  check_rejected(rig, next_frame(rig, kFL, -32768, 255), &Counters::rejected_not_available, "both");
   check_rejected(rig, next_frame(rig, 0x130, -32768), &Counters::rejected_not_available,
                  "Rack 0x8000");
   check_rejected(rig, next_frame(rig, 0x130, fake_bus::raw_mm(-15.0), 255),
@@ -237,7 +237,8 @@ TEST(ModuleRejection, RejectedFramesDoNotKeepASensorFresh) {
 TEST(ModuleRejection, UnknownIdsAreIgnored) {
   const uint32_t ids[] = {0x555, 0x000, 0x11F, 0x124, 0x12F, 0x131, 0x220, 0x230, 0x2F0, 0x7FF};
   for (uint32_t id : ids) {
-    check_rejected(rig, fake_bus::ref_sensor_frame(id, 100, 0, 3), &Counters::ignored, "unknown id");
+    check_rejected(rig, fake_bus::ref_sensor_frame(id, 100, 0, 3), &Counters::ignored,
+                   "unknown id");
     CanFrame junk = {id, 3, {1, 2, 3, 0, 0, 0, 0, 0}};
     check_rejected(rig, junk, &Counters::ignored, "unknown id, junk");
   }
@@ -339,7 +340,8 @@ TEST(ModuleStatus, EveryHundredMilliseconds) {
 TEST(ModuleStatus, RateHoldsWithA7msTick) {
   rig.run_ms(7000, 7);
   const size_t n = rig.sink.count(fake_bus::kStatus);
-  CHECK_TEXT(n >= 69 && n <= 71, ("ModuleStatus frames in 7 s with 7 ms ticks: " + std::to_string(n)).c_str());
+  CHECK_TEXT(n >= 69 && n <= 71,
+             ("ModuleStatus frames in 7 s with 7 ms ticks: " + std::to_string(n)).c_str());
 }
 
 TEST(ModuleStatus, GeometryIdAsSet) {

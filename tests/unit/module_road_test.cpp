@@ -19,6 +19,8 @@
 #include <string>
 
 #include "calibration/car_option.hpp"
+#include "calibration/car_tables.hpp"
+#include "calibration/module_vehicle.hpp"
 #include "common/fixed_convert.hpp"
 #include "fixed/fixed_math.hpp"
 #include "kinematics/road_plane.hpp"
@@ -28,8 +30,6 @@
 #include "support/vehicle_cars.hpp"
 #include "support/vehicle_text.hpp"
 #include "vehicle/car_file.hpp"
-#include "calibration/car_tables.hpp"
-#include "calibration/module_vehicle.hpp"
 #include "vehicle/vehicle_pose.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -122,7 +122,10 @@ kingpin::host::VehicleRow exact_pose(const Car& car, const VehicleInputs& in) {
 kingpin::RoadWheel<double> wheel_of(const Car& car, const kingpin::host::VehicleRow& row, int i) {
   const kingpin::host::CornerModel& m = car.corner(static_cast<kingpin::host::CornerId>(i));
   const kingpin::host::CornerValues& v = *row.corner[static_cast<size_t>(i)];
-  return {{m.forward, m.lateral, m.ground_offset}, v.c.contact_point, v.target.travel, v.c.camber_deg,
+  return {{m.forward, m.lateral, m.ground_offset},
+          v.c.contact_point,
+          v.target.travel,
+          v.c.camber_deg,
           v.c.toe_deg};
 }
 
@@ -131,10 +134,10 @@ double axle_spacing(const Car& car) {
 }
 
 const VehicleInputs kPoses[] = {
-    {0.0, 0.0, 0.0, 0.0},    {20.0, 0.0, 0.0, 0.0},   {0.0, 2.0, 0.0, 0.0},
-    {0.0, -3.0, 0.0, 0.0},   {0.0, 0.0, 1.2, 0.0},    {0.0, 0.0, -1.5, 0.0},
-    {-15.0, 1.5, 0.8, 0.0},  {10.0, -2.0, -1.0, 0.0}, {0.0, 1.0, 0.0, 12.0},
-    {5.0, 2.5, 1.0, -15.0},  {-10.0, -1.5, -0.7, 8.0},
+    {0.0, 0.0, 0.0, 0.0},   {20.0, 0.0, 0.0, 0.0},    {0.0, 2.0, 0.0, 0.0},
+    {0.0, -3.0, 0.0, 0.0},  {0.0, 0.0, 1.2, 0.0},     {0.0, 0.0, -1.5, 0.0},
+    {-15.0, 1.5, 0.8, 0.0}, {10.0, -2.0, -1.0, 0.0},  {0.0, 1.0, 0.0, 12.0},
+    {5.0, 2.5, 1.0, -15.0}, {-10.0, -1.5, -0.7, 8.0},
 };
 
 // Every pose's module output against the exact solver's.
@@ -165,8 +168,8 @@ void check_car(const char* file) {
     worst = std::fmax(worst, std::fabs(in.roll_deg - r.roll_deg));
     worst = std::fmax(worst, std::fabs(in.pitch_deg - r.pitch_deg));
   }
-  std::printf("\n  %s: worst road camber / roll / pitch error %.4f deg (budget %.3f)\n", file, worst,
-              kBudgetDeg);
+  std::printf("\n  %s: worst road camber / roll / pitch error %.4f deg (budget %.3f)\n", file,
+              worst, kBudgetDeg);
 }
 
 // The plane in double on the exact contact points inverts the exact pose;
@@ -198,7 +201,8 @@ void check_plane(const char* file) {
       DOUBLES_EQUAL(p.roll_deg[a], to_double(q.roll_deg[a]), 1e-4);
     }
     for (int i = 0; i < 4; ++i) {
-      DOUBLES_EQUAL(row.corner[static_cast<size_t>(i)]->camber_ground_deg, p.road_camber_deg[i], 1e-9);
+      DOUBLES_EQUAL(row.corner[static_cast<size_t>(i)]->camber_ground_deg, p.road_camber_deg[i],
+                    1e-9);
       DOUBLES_EQUAL(p.road_camber_deg[i], to_double(q.road_camber_deg[i]), 1e-4);
     }
   }
@@ -269,7 +273,8 @@ TEST(ModuleRoad, ParallelogramCarInRollFollowsTheArmsArc) {
   rear.rack = false;
   rear.x = -1550.0;
   rear.half_track = 570.0;
-  const Car car = vehicle_cars::parse(vehicle_text::vehicle_toml(front, &rear, vehicle_cars::kVehicleData));
+  const Car car =
+      vehicle_cars::parse(vehicle_text::vehicle_toml(front, &rear, vehicle_cars::kVehicleData));
   const ModuleTables t = kingpin::host::car_module_tables(car);
   Harness h(t);
   constexpr double kDeg = 57.29577951308232;
@@ -338,15 +343,17 @@ TEST(ModuleRoad, ClampedWhenACornerIsBeyondItsTables) {
 
 TEST(ModuleRoad, GeometryIdCoversTheCarsGeometry) {
   const Car car = fs();
-  const ModuleTables corners = kingpin::host::build_module_tables(kingpin::host::module_geometries(car));
+  const ModuleTables corners =
+      kingpin::host::build_module_tables(kingpin::host::module_geometries(car));
   const ModuleTables with_car = fs_tables();
   CHECK(with_car.vehicle != nullptr);
   CHECK(corners.geometry_id != with_car.geometry_id);
-  LONGS_EQUAL(kingpin::module::vehicle_id(*with_car.vehicle, corners.geometry_id), with_car.geometry_id);
+  LONGS_EQUAL(kingpin::module::vehicle_id(*with_car.vehicle, corners.geometry_id),
+              with_car.geometry_id);
   // Any one number of the car's geometry moved by its least step changes it.
   for (int k = 0; k < 13; ++k) {
     kingpin::module::VehicleGeometry v = *with_car.vehicle;
-    kingpin::fixed::Fixed& x = k == 12 ? v.axle_spacing
+    kingpin::fixed::Fixed& x = k == 12      ? v.axle_spacing
                                : k % 3 == 0 ? v.corner[k / 3].forward
                                : k % 3 == 1 ? v.corner[k / 3].lateral
                                             : v.corner[k / 3].ground_offset;

@@ -170,11 +170,15 @@ TEST(ModuleRobustness, RandomValidFrames) {
   Checker checker;
   fixed_helpers::Rng rng(77);
   for (int n = 0; n < 50000; ++n) {
-    const uint32_t id = rng.next() % 5u == 4 ? 0x130u : 0x120u + static_cast<uint32_t>(rng.next() % 4u);
+    const uint32_t id =
+        rng.next() % 5u == 4 ? 0x130u : 0x120u + static_cast<uint32_t>(rng.next() % 4u);
     const int32_t raw = static_cast<int32_t>(rng.next() % 65536u) - 32768;
     const uint64_t s = rng.next() % 8u;
-    const uint8_t status = s < 5 ? uint8_t{0} : s == 5 ? uint8_t{255} : static_cast<uint8_t>(rng.next());
-    const uint8_t counter = rng.next() % 4u == 0 ? static_cast<uint8_t>(rng.next() & 15u) : rig.next_counter(id)++;
+    const uint8_t status = s < 5    ? uint8_t{0}
+                           : s == 5 ? uint8_t{255}
+                                    : static_cast<uint8_t>(rng.next());
+    const uint8_t counter =
+        rng.next() % 4u == 0 ? static_cast<uint8_t>(rng.next() & 15u) : rig.next_counter(id)++;
     rig.next_counter(id) &= 0x0Fu;
     rig.clock.advance_us(rng.next() % 3000u);
     rig.module.on_frame(fake_bus::ref_sensor_frame(id, raw, status, counter));

@@ -102,7 +102,8 @@ void check_flags(const Answer& x, bool valid, bool fault, bool clamped, bool sta
 // round(value / (num / den)) for a Q39.24 value, ties away from zero.
 int32_t to_steps(kingpin::fixed::Fixed v, int64_t num, int64_t den) {
   const fixed_helpers::Int128 n = static_cast<fixed_helpers::Int128>(v.raw()) * den;
-  const fixed_helpers::Int128 d = static_cast<fixed_helpers::Int128>(num) << kingpin::fixed::Fixed::kFractionBits;
+  const fixed_helpers::Int128 d = static_cast<fixed_helpers::Int128>(num)
+                                  << kingpin::fixed::Fixed::kFractionBits;
   const fixed_helpers::Int128 a = n < 0 ? -n : n;
   const fixed_helpers::Int128 q = (2 * a + d) / (2 * d);
   return static_cast<int32_t>(n < 0 ? -q : q);
@@ -118,19 +119,23 @@ kingpin::fixed::Fixed from_centi(int32_t raw) {
 
 // The module only carries the tables' estimate at the frame's travel (raw x
 // 0.01 mm) and rack to the bus, rounded to the DBC resolution.
-void check_carries_estimate(const Answer& x, const kingpin::tables::CornerTables& t, int32_t travel_raw,
-                            int32_t rack_raw, const std::string& what) {
+void check_carries_estimate(const Answer& x, const kingpin::tables::CornerTables& t,
+                            int32_t travel_raw, int32_t rack_raw, const std::string& what) {
   const kingpin::fixed::Fixed travel = from_centi(travel_raw);
   const kingpin::fixed::Fixed rack = from_centi(rack_raw);
   const kingpin::tables::Estimate e = kingpin::tables::estimate(t, travel, rack);
   using kingpin::tables::index_of;
   using kingpin::tables::Quantity;
-  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::camber)], 1, 1000), x.a.camber_raw, what.c_str());
+  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::camber)], 1, 1000), x.a.camber_raw,
+                   what.c_str());
   LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::toe)], 2, 1000), x.a.toe_raw, what.c_str());
-  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::caster)], 1, 1000), x.a.caster_raw, what.c_str());
+  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::caster)], 1, 1000), x.a.caster_raw,
+                   what.c_str());
   LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::kpi)], 1, 1000), x.s.kpi_raw, what.c_str());
-  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::scrub)], 1, 100), x.s.scrub_raw, what.c_str());
-  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::trail)], 1, 100), x.s.trail_raw, what.c_str());
+  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::scrub)], 1, 100), x.s.scrub_raw,
+                   what.c_str());
+  LONGS_EQUAL_TEXT(to_steps(e.value[index_of(Quantity::trail)], 1, 100), x.s.trail_raw,
+                   what.c_str());
   CHECK_TEXT(x.a.clamped == (e.travel_clamped || e.rack_clamped), what.c_str());
 }
 
@@ -183,7 +188,8 @@ TEST(ModuleValues, OutputCountersCountPerMessage) {
 
 TEST(ModuleValues, FrontLeftMatchesTheDoubleEngine) {
   const fake_bus::FsSetup& s = fake_bus::fs_setup();
-  const double travels[] = {-60.0, -55.55, -31.0, -12.34, 0.0, 0.01, 7.77, 25.0, 48.91, 59.99, 60.0};
+  const double travels[] = {-60.0, -55.55, -31.0, -12.34, 0.0, 0.01,
+                            7.77,  25.0,   48.91, 59.99,  60.0};
   const double racks[] = {-20.0, -13.57, -5.0, 0.0, 2.46, 11.11, 19.99, 20.0};
   for (double t : travels) {
     for (double r : racks) {
@@ -208,8 +214,9 @@ TEST(ModuleValues, CarriesTheTablesEstimateExactly) {
     const Answer x = take_answer(rig, before, c);
     const bool front = c == Corner::fl || c == Corner::fr;
     const int32_t seen_rack = c == Corner::fr ? -rack : rack;
-    check_carries_estimate(x, front ? s.front : s.rear, travel, front ? seen_rack : 0,
-                           "corner " + std::to_string(static_cast<int>(c)) + " " + at(travel / 100.0, rack / 100.0));
+    check_carries_estimate(
+        x, front ? s.front : s.rear, travel, front ? seen_rack : 0,
+        "corner " + std::to_string(static_cast<int>(c)) + " " + at(travel / 100.0, rack / 100.0));
   }
 }
 

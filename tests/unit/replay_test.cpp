@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "canlog/candump_log.hpp"
 #include "calibration/module_setup.hpp"
+#include "canlog/candump_log.hpp"
 #include "replay/replay.hpp"
 #include "support/fake_bus.hpp"
 #include "support/fixed_helpers.hpp"
@@ -168,14 +168,15 @@ TEST(Replay, CsvRowIsDecodedExactly) {
   fake_bus::ref_put(r.alignment.data, 0, 16, static_cast<uint32_t>(-1234) & 0xFFFFu);  // -1.234 deg
   fake_bus::ref_put(r.alignment.data, 16, 16, 7);                                      // 0.014 deg
   fake_bus::ref_put(r.alignment.data, 32, 16, 25);                                     // 0.025 deg
-  fake_bus::ref_put(r.alignment.data, 53, 1, 1);                                       // SensorFault
-  fake_bus::ref_put(r.alignment.data, 55, 1, 1);                                       // RackStale
-  fake_bus::ref_put(r.steering.data, 0, 16, 4028);                                     // 4.028 deg
-  fake_bus::ref_put(r.steering.data, 16, 16, static_cast<uint32_t>(-5) & 0xFFFFu);     // -0.05 mm
-  fake_bus::ref_put(r.steering.data, 32, 16, 1341);                                    // 13.41 mm
-  STRCMP_EQUAL(kingpin::host::kReplayHeader,
-               "timestamp,corner,camber_deg,toe_deg,caster_deg,kpi_deg,scrub_mm,trail_mm,valid,sensor_fault,"
-               "clamped,rack_stale");
+  fake_bus::ref_put(r.alignment.data, 53, 1, 1);                                    // SensorFault
+  fake_bus::ref_put(r.alignment.data, 55, 1, 1);                                    // RackStale
+  fake_bus::ref_put(r.steering.data, 0, 16, 4028);                                  // 4.028 deg
+  fake_bus::ref_put(r.steering.data, 16, 16, static_cast<uint32_t>(-5) & 0xFFFFu);  // -0.05 mm
+  fake_bus::ref_put(r.steering.data, 32, 16, 1341);                                 // 13.41 mm
+  STRCMP_EQUAL(
+      kingpin::host::kReplayHeader,
+      "timestamp,corner,camber_deg,toe_deg,caster_deg,kpi_deg,scrub_mm,trail_mm,valid,sensor_fault,"
+      "clamped,rack_stale");
   STRCMP_EQUAL("1700000000.010000,RR,-1.234,0.014,0.025,4.028,-0.05,13.41,0,1,0,1",
                kingpin::host::replay_csv_row(r).c_str());
 }
@@ -194,14 +195,17 @@ TEST(Replay, CarRowsCarryTheRoadFramesFlagsAsSent) {
                kingpin::host::replay_csv_row(r).c_str());
   kingpin::can::CanFrame road = {0x240, 8, {0, 0, 0, 0, 0, 0, 0, 0}};
   fake_bus::ref_put(road.data, 0, 16, static_cast<uint32_t>(-2345) & 0xFFFFu);  // -2.345 deg
-  fake_bus::ref_put(road.data, 52, 1, 1);                                      // Valid
-  fake_bus::ref_put(road.data, 54, 1, 1);                                      // Clamped
+  fake_bus::ref_put(road.data, 52, 1, 1);                                       // Valid
+  fake_bus::ref_put(road.data, 54, 1, 1);                                       // Clamped
   kingpin::can::CanFrame attitude = {0x250, 8, {0, 0, 0, 0, 0, 0, 0, 0}};
-  fake_bus::ref_put(attitude.data, 0, 16, 1500);                                   // roll 1.5 deg
-  fake_bus::ref_put(attitude.data, 16, 16, static_cast<uint32_t>(-250) & 0xFFFFu);  // pitch -0.25 deg
-  fake_bus::ref_put(attitude.data, 32, 16, 7);                                     // warp 0.007 deg
+  fake_bus::ref_put(attitude.data, 0, 16, 1500);  // roll 1.5 deg
+  fake_bus::ref_put(attitude.data, 16, 16,
+                    static_cast<uint32_t>(-250) & 0xFFFFu);  // pitch -0.25 deg
+  fake_bus::ref_put(attitude.data, 32, 16, 7);               // warp 0.007 deg
   r.road = road;
   r.attitude = attitude;
-  STRCMP_EQUAL("0000000002.000000,FL,0.000,0.000,0.000,0.000,0.00,0.00,0,0,0,0,-2.345,1,1,1.500,-0.250,0.007",
-               kingpin::host::replay_csv_row(r).c_str());
+  STRCMP_EQUAL(
+      "0000000002.000000,FL,0.000,0.000,0.000,0.000,0.00,0.00,0,0,0,0,-2.345,1,1,1.500,-0.250,0."
+      "007",
+      kingpin::host::replay_csv_row(r).c_str());
 }

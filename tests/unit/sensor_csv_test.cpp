@@ -54,8 +54,12 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-bool starts_with(const std::string& s, const std::string& head) { return s.compare(0, head.size(), head) == 0; }
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool starts_with(const std::string& s, const std::string& head) {
+  return s.compare(0, head.size(), head) == 0;
+}
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 }  // namespace
 
@@ -78,7 +82,8 @@ TEST(SensorCsv, RowsBecomeFrameSetsInSlotOrder) {
 }
 
 TEST(SensorCsv, ErrorsNameTheFileAndLine) {
-  CHECK(starts_with(error_of("time,fl,fr,rl,rr,rack\n0,0,0,0,0,0\n"), "F:1: expected the header time_s,fl_mm"));
+  CHECK(starts_with(error_of("time,fl,fr,rl,rr,rack\n0,0,0,0,0,0\n"),
+                    "F:1: expected the header time_s,fl_mm"));
   CHECK(starts_with(error_of(""), "F:1: empty file"));
   CHECK(starts_with(error_of(kHeader), "F:1: no data rows"));
   CHECK(starts_with(error_of(kHeader + "0,0,0,0,0\n"), "F:2: expected 6 comma-separated fields"));
@@ -87,15 +92,20 @@ TEST(SensorCsv, ErrorsNameTheFileAndLine) {
   CHECK(starts_with(error_of(kHeader + "x,0,0,0,0,0\n"), "F:2: time_s 'x' is not a number"));
   CHECK(starts_with(error_of(kHeader + "-0.01,0,0,0,0,0\n"), "F:2: time_s -0.01 must lie between"));
   const std::string repeated = error_of(kHeader + "0,0,0,0,0,0\n0.01,0,0,0,0,0\n0.01,0,0,0,0,0\n");
-  CHECK_TEXT(starts_with(repeated, "F:4: time_s 0.01 is not after the previous row's (line 3)"), repeated.c_str());
-  CHECK(starts_with(error_of(kHeader + "0.5,0,0,0,0,0\n0.4,0,0,0,0,0\n"), "F:3: time_s 0.4 is not after"));
+  CHECK_TEXT(starts_with(repeated, "F:4: time_s 0.01 is not after the previous row's (line 3)"),
+             repeated.c_str());
+  CHECK(starts_with(error_of(kHeader + "0.5,0,0,0,0,0\n0.4,0,0,0,0,0\n"),
+                    "F:3: time_s 0.4 is not after"));
   // Equal at microsecond resolution is not later.
-  CHECK(starts_with(error_of(kHeader + "0.000001,0,0,0,0,0\n0.0000012,0,0,0,0,0\n"), "F:3: time_s"));
+  CHECK(
+      starts_with(error_of(kHeader + "0.000001,0,0,0,0,0\n0.0000012,0,0,0,0,0\n"), "F:3: time_s"));
 }
 
 TEST(SensorCsv, ValuesOutsideTheSignalAreRefusedNeverClamped) {
   const std::string high = error_of(kHeader + "0,0,0,0,0,0\n0.01,327.676,0,0,0,0\n");
-  CHECK_TEXT(starts_with(high, "F:3: fl_mm 327.676 mm at time_s 0.01 is outside the signal's range"), high.c_str());
+  CHECK_TEXT(
+      starts_with(high, "F:3: fl_mm 327.676 mm at time_s 0.01 is outside the signal's range"),
+      high.c_str());
   CHECK(starts_with(error_of(kHeader + "0,0,0,0,0,-327.68\n"), "F:2: rack_mm -327.68 mm"));
   CHECK(contains(error_of(kHeader + "0,0,0,0,1e30,0\n"), "rr_mm"));
   CHECK(error_of(kHeader + "0,327.674,-327.674,0,0,0\n").empty());  // rounds to +-327.67

@@ -58,7 +58,9 @@ TEST(SensorProfiles, LapStaysInsideRealisticAmplitudes) {
     // four times the pitch.
     DOUBLES_EQUAL(s.travel_mm[0] - s.travel_mm[1], s.travel_mm[2] - s.travel_mm[3], 1e-9);
     max_roll = std::fmax(max_roll, std::fabs(s.travel_mm[0] - s.travel_mm[1]) / 2);
-    max_pitch = std::fmax(max_pitch, std::fabs(s.travel_mm[0] + s.travel_mm[1] - s.travel_mm[2] - s.travel_mm[3]) / 4);
+    max_pitch =
+        std::fmax(max_pitch,
+                  std::fabs(s.travel_mm[0] + s.travel_mm[1] - s.travel_mm[2] - s.travel_mm[3]) / 4);
   }
   CHECK(max_travel <= 40.0);
   CHECK(max_travel > 25.0);  // it does use the travel

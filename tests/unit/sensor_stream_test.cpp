@@ -22,8 +22,8 @@ using kingpin::host::FaultOptions;
 using kingpin::host::plan_faults;
 using kingpin::host::PlannedFault;
 using kingpin::host::run_sensor_stream;
-using kingpin::host::SensorCycle;
 using kingpin::host::sensor_raw;
+using kingpin::host::SensorCycle;
 using kingpin::host::StreamCounts;
 using kingpin::host::StreamFrame;
 
@@ -33,11 +33,13 @@ namespace {
 SensorCycle ramp(uint64_t k) {
   SensorCycle c = {};
   c.time_us = k * 10000u;
-  for (int s = 0; s < kingpin::host::kSensorSlots; ++s) c.raw[s] = static_cast<int32_t>(100 * k) + s;
+  for (int s = 0; s < kingpin::host::kSensorSlots; ++s)
+    c.raw[s] = static_cast<int32_t>(100 * k) + s;
   return c;
 }
 
-std::vector<StreamFrame> collect(uint64_t cycles, const FaultOptions& o, StreamCounts* counts = nullptr) {
+std::vector<StreamFrame> collect(uint64_t cycles, const FaultOptions& o,
+                                 StreamCounts* counts = nullptr) {
   std::vector<StreamFrame> out;
   const StreamCounts n = run_sensor_stream(cycles, CycleSource(ramp), o, [&](const StreamFrame& f) {
     out.push_back(f);
@@ -91,7 +93,8 @@ TEST(SensorStream, NotAvailableValuesCarryStatus255) {
 TEST(SensorStream, FaultPlanSpreadsExactCountsOnePerShare) {
   for (const bool seeded : {false, true}) {
     const uint64_t frames = 1000, corrupt = 7, drop = 5;
-    const std::vector<PlannedFault> plan = plan_faults(frames, corrupt, drop, seeded ? std::optional<uint64_t>(3) : std::nullopt);
+    const std::vector<PlannedFault> plan =
+        plan_faults(frames, corrupt, drop, seeded ? std::optional<uint64_t>(3) : std::nullopt);
     LONGS_EQUAL(12, plan.size());
     uint64_t c = 0, d = 0;
     std::set<uint64_t> at;
@@ -155,7 +158,8 @@ TEST(SensorStream, DropsAdvanceCountersAndCorruptionsBreakOnlyTheCrc) {
     const int slot = f.slot;
     const uint64_t k = f.time_us / 10000;
     LONGS_EQUAL(k % 16, counter);  // the cycle's counter whatever was dropped
-    LONGS_EQUAL(100 * k + static_cast<uint64_t>(slot), fake_bus::ref_get_signed(f.frame.data, 0, 16));
+    LONGS_EQUAL(100 * k + static_cast<uint64_t>(slot),
+                fake_bus::ref_get_signed(f.frame.data, 0, 16));
     const bool ok = fake_bus::ref_e2e_ok(f.frame);
     CHECK_EQUAL(!f.corrupted, ok);
     if (!ok) ++bad_crc;

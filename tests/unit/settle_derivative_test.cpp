@@ -59,12 +59,14 @@ Pose<T> marched(const Linkage<T>& k) {
 }
 
 void pose_values(const Pose<double>& p, double (&out)[9]) {
-  const double v[9] = {p.ubj.x, p.ubj.y, p.ubj.z, p.lbj.x, p.lbj.y, p.lbj.z, p.tro.x, p.tro.y, p.tro.z};
+  const double v[9] = {p.ubj.x, p.ubj.y, p.ubj.z, p.lbj.x, p.lbj.y,
+                       p.lbj.z, p.tro.x, p.tro.y, p.tro.z};
   for (int i = 0; i < 9; ++i) out[i] = v[i];
 }
 
 void pose_parts(const Pose<Dual>& p, Dual (&out)[9]) {
-  const Dual v[9] = {p.ubj.x, p.ubj.y, p.ubj.z, p.lbj.x, p.lbj.y, p.lbj.z, p.tro.x, p.tro.y, p.tro.z};
+  const Dual v[9] = {p.ubj.x, p.ubj.y, p.ubj.z, p.lbj.x, p.lbj.y,
+                     p.lbj.z, p.tro.x, p.tro.y, p.tro.z};
   for (int i = 0; i < 9; ++i) out[i] = v[i];
 }
 

@@ -10,14 +10,14 @@
 
 #include <string>
 
-#include "fixed/fixed_math.hpp"
-#include "common/fixed_convert.hpp"
-#include "model/geometry_file.hpp"
 #include "calibration/host_tables.hpp"
+#include "common/fixed_convert.hpp"
 #include "common/math_double.hpp"
+#include "fixed/fixed_math.hpp"
 #include "kinematics/characteristics.hpp"
 #include "kinematics/make_linkage.hpp"
 #include "kinematics/solver.hpp"
+#include "model/geometry_file.hpp"
 #include "module/configure.hpp"
 #include "support/exact_oracle.hpp"
 #include "support/fixed_helpers.hpp"
@@ -49,7 +49,8 @@ constexpr double kQ16Half = 1.0 / 131072.0;
 constexpr double kNodeAngleTol = 3 * kQ16Half + 2e-5;
 constexpr double kNodeLenTol = 3 * kQ16Half + 1e-4;
 
-const char* const kNames[tables::kQuantities] = {"camber", "toe", "caster", "KPI", "scrub", "trail"};
+const char* const kNames[tables::kQuantities] = {"camber", "toe",   "caster",
+                                                 "KPI",    "scrub", "trail"};
 bool is_length(int q) { return tables::is_length(tables::quantity_at(q)); }
 
 Linkage<Fixed> fixed_linkage(const CornerGeometry<double>& g) {
@@ -72,17 +73,15 @@ tables::Domain front_domain() {
   return {to_fixed(-60.0), to_fixed(60.0), to_fixed(-20.0), to_fixed(20.0), true};
 }
 
-tables::Domain rear_domain() {
-  return {to_fixed(-60.0), to_fixed(60.0), Fixed(), Fixed(), false};
-}
+tables::Domain rear_domain() { return {to_fixed(-60.0), to_fixed(60.0), Fixed(), Fixed(), false}; }
 
 // Built once: 12 KiB each, no heap.
 const tables::CornerTables& front_tables() {
   static tables::CornerTables t{};
   static bool built = false;
   if (!built) {
-    const tables::BuildResult r = tables::build_tables(fixed_linkage(geometries::fs_front()),
-                                                       front_domain(), t);
+    const tables::BuildResult r =
+        tables::build_tables(fixed_linkage(geometries::fs_front()), front_domain(), t);
     CHECK(r.status == tables::BuildStatus::ok);
     built = true;
   }
@@ -114,7 +113,7 @@ struct Exact {
     CHECK(r.status == kingpin::SolveStatus::ok);
     at = to;
     const kingpin::Alignment<double> a = kingpin::alignment(k, pose);
-    const double v[tables::kQuantities] = {a.camber_deg, a.toe_deg, a.caster_deg,
+    const double v[tables::kQuantities] = {a.camber_deg, a.toe_deg,  a.caster_deg,
                                            a.kpi_deg,    a.scrub_mm, a.trail_mm};
     for (int q = 0; q < tables::kQuantities; ++q) out[q] = v[q];
   }
@@ -203,7 +202,8 @@ Worsts check_nodes(const tables::CornerTables& t, const CornerGeometry<double>& 
         w.q[q].note(est, to_double(travel), to_double(rack));
         if (!(est <= tol))
           FAIL(at_text((std::string("node estimate ") + kNames[q]).c_str(), to_double(travel),
-                       to_double(rack), est).c_str());
+                       to_double(rack), est)
+                   .c_str());
       }
     }
   return w;
@@ -221,7 +221,10 @@ double oracle_limit(const oracle::ExactOracle& o, double rack, double lo, double
   CHECK_FALSE(o.solve(hi, rack).solved);
   while (hi - lo > 0.01) {
     const double mid = 0.5 * (lo + hi);
-    if (o.solve(mid, rack).solved) lo = mid; else hi = mid;
+    if (o.solve(mid, rack).solved)
+      lo = mid;
+    else
+      hi = mid;
   }
   return lo;
 }
@@ -305,7 +308,8 @@ double check_against_reference(const tables::CornerTables& t, int n, uint64_t se
       worst = fmax(worst, d);
       if (!(d <= rounding_tolerance(r.spread)))
         FAIL(at_text((std::string("reference ") + kNames[q]).c_str(), to_double(travel),
-                     to_double(rack), d).c_str());
+                     to_double(rack), d)
+                 .c_str());
     }
   };
   for (int k = 0; k < n; ++k) {
@@ -541,7 +545,8 @@ TEST(Tables, ValueBeyondTheQ16RangeIsOutOfRange) {
   bool is_node = false;
   for (int i = 0; i < tables::kTravelNodes; ++i)
     for (int j = 0; j < tables::kRackNodes; ++j)
-      if (tables::node_travel(t, i) == r.travel && tables::node_rack(t, j) == r.rack) is_node = true;
+      if (tables::node_travel(t, i) == r.travel && tables::node_rack(t, j) == r.rack)
+        is_node = true;
   CHECK(is_node);
   const double travel = to_double(r.travel), rack = to_double(r.rack);
   const geometries::Solved s = geometries::solve_from_design(kd, travel, rack);
@@ -554,7 +559,9 @@ TEST(Tables, ValueBeyondTheQ16RangeIsOutOfRange) {
     const double step = axis == 0 ? to_double(t.travel_step) : to_double(t.rack_step);
     const geometries::Solved a = geometries::solve_from_design(kd, travel + dt, rack + dr);
     const geometries::Solved b = geometries::solve_from_design(kd, travel - dt, rack - dr);
-    slope = fmax(slope, step * fmax(fabs(a.c.scrub_mm - b.c.scrub_mm), fabs(a.c.trail_mm - b.c.trail_mm)) / (2 * h));
+    slope = fmax(slope,
+                 step * fmax(fabs(a.c.scrub_mm - b.c.scrub_mm), fabs(a.c.trail_mm - b.c.trail_mm)) /
+                     (2 * h));
   }
   CHECK(fmax(fmax(fabs(s.c.scrub_mm), fabs(s.c.trail_mm)), slope) >= 32768.0);
 }
@@ -567,8 +574,9 @@ TEST(Tables, EstimateMatchesDoubleInterpolationOfTheStoredValues) {
   const double front = check_against_reference(front_tables(), n, 41);
   const double rear = check_against_reference(rear_tables(), n, 42);
   char buf[160];
-  snprintf(buf, sizeof buf, "estimate vs double interpolation of the same values: front %.3g, rear %.3g",
-           front, rear);
+  snprintf(buf, sizeof buf,
+           "estimate vs double interpolation of the same values: front %.3g, rear %.3g", front,
+           rear);
   UT_PRINT(buf);
   CHECK(front < 1e-6);
   CHECK(rear < 1e-6);
@@ -588,14 +596,23 @@ TEST(Tables, ExtremeTableValuesDoNotOverflow) {
         for (int i = 0; i < tables::kTravelCoefficients; ++i) {
           int32_t v = 0;
           switch (pattern) {
-            case 0: v = ((i + j) % 2 == 0) ? INT32_MAX : INT32_MIN; break;  // checkerboard
-            case 1: v = (i % 4 == 1 || i % 4 == 2) == (j % 4 == 1 || j % 4 == 2) ? INT32_MAX : INT32_MIN; break;
-            case 2: v = static_cast<int32_t>(static_cast<uint32_t>(rng.next())); break;
-            default: v = q % 2 == 0 ? INT32_MIN : INT32_MAX; break;  // constant
+            case 0:
+              v = ((i + j) % 2 == 0) ? INT32_MAX : INT32_MIN;
+              break;  // checkerboard
+            case 1:
+              v = (i % 4 == 1 || i % 4 == 2) == (j % 4 == 1 || j % 4 == 2) ? INT32_MAX : INT32_MIN;
+              break;
+            case 2:
+              v = static_cast<int32_t>(static_cast<uint32_t>(rng.next()));
+              break;
+            default:
+              v = q % 2 == 0 ? INT32_MIN : INT32_MAX;
+              break;  // constant
           }
           t.coefficients[q][j][i] = v;
         }
-    check_against_reference(t, fixed_helpers::samples(3000, 300), 100 + static_cast<uint64_t>(pattern));
+    check_against_reference(t, fixed_helpers::samples(3000, 300),
+                            100 + static_cast<uint64_t>(pattern));
   }
 }
 
@@ -611,7 +628,8 @@ TEST(Tables, ConstantTableIsReproducedExactly) {
       for (int j = 0; j < tables::kRackCoefficients; ++j)
         for (int i = 0; i < tables::kTravelCoefficients; ++i) t.coefficients[q][j][i] = c;
     for (int n = 0; n < 500; ++n) {
-      const Fixed travel = to_fixed(rng.uniform(-70.0, 70.0)), rack = to_fixed(rng.uniform(-25.0, 25.0));
+      const Fixed travel = to_fixed(rng.uniform(-70.0, 70.0)),
+                  rack = to_fixed(rng.uniform(-25.0, 25.0));
       const tables::Estimate e = tables::estimate(t, travel, rack);
       for (int q = 0; q < tables::kQuantities; ++q)
         CHECK(e.value[q].raw() == int64_t{c} * (int64_t{1} << (Fixed::kFractionBits - 16)));
@@ -623,7 +641,8 @@ TEST(Tables, ConstantTableIsReproducedExactly) {
 TEST(Tables, EstimateIntoMatchesEstimate) {
   fixed_helpers::Rng rng(11);
   for (int n = 0; n < 1000; ++n) {
-    const Fixed travel = to_fixed(rng.uniform(-70.0, 70.0)), rack = to_fixed(rng.uniform(-25.0, 25.0));
+    const Fixed travel = to_fixed(rng.uniform(-70.0, 70.0)),
+                rack = to_fixed(rng.uniform(-25.0, 25.0));
     const tables::Estimate want = tables::estimate(front_tables(), travel, rack);
     tables::Estimate got;  // stale contents that must all be overwritten
     for (Fixed& v : got.value) v = Fixed::from_raw(-123456789);
@@ -642,11 +661,14 @@ namespace {
 // class (tests/geometries/): a short steering arm (issue 12's failing
 // corner), 25 deg of lock, large caster, a short tie rod with strong bump
 // steer, +-80 mm of travel. Each with the domain its file gives.
-const char* const kTestSet[] = {
-    "examples/fs_front.toml",        "examples/road_front.toml",
-    "examples/fs_rear.toml",         "tests/geometries/road_short_arm.toml",
-    "tests/geometries/road_lock25.toml", "tests/geometries/high_caster.toml",
-    "tests/geometries/short_tie_rod.toml", "tests/geometries/long_travel.toml"};
+const char* const kTestSet[] = {"examples/fs_front.toml",
+                                "examples/road_front.toml",
+                                "examples/fs_rear.toml",
+                                "tests/geometries/road_short_arm.toml",
+                                "tests/geometries/road_lock25.toml",
+                                "tests/geometries/high_caster.toml",
+                                "tests/geometries/short_tie_rod.toml",
+                                "tests/geometries/long_travel.toml"};
 
 kingpin::host::LoadedCorner test_geometry(const char* name) {
   return kingpin::host::load_geometry(std::string(KINGPIN_SOURCE_DIR) + "/" + name);
@@ -660,7 +682,8 @@ const tables::CornerTables& test_tables(int n, tables::BuildResult* result = nul
   const size_t i = static_cast<size_t>(n);
   if (!built[i]) {
     const kingpin::host::LoadedCorner f = test_geometry(kTestSet[n]);
-    r[i] = tables::build_tables(fixed_linkage(f.design.geometry), kingpin::host::table_domain(f.design), t[i]);
+    r[i] = tables::build_tables(fixed_linkage(f.design.geometry),
+                                kingpin::host::table_domain(f.design), t[i]);
     built[i] = true;
   }
   if (result != nullptr) *result = r[i];
@@ -701,7 +724,8 @@ TEST(Tables, BuildCheckFindsTheWorstError) {
   for (int n = 0; n < static_cast<int>(sizeof kTestSet / sizeof kTestSet[0]); ++n) {
     tables::BuildResult r = {};
     const tables::CornerTables& t = test_tables(n, &r);
-    const Worsts w = check_dense(t, test_geometry(kTestSet[n]).design.geometry, fixed_helpers::kSanitized ? 2 : 8);
+    const Worsts w = check_dense(t, test_geometry(kTestSet[n]).design.geometry,
+                                 fixed_helpers::kSanitized ? 2 : 8);
     const double core = share_of(r.accuracy), dense = budget_share(w);
     char buf[160];
     snprintf(buf, sizeof buf, "%s: build check %.1f%%, dense %.1f%% of the budget (%d points)",
@@ -801,12 +825,13 @@ TEST(Tables, DamperSensorGivesTheTravelAndTheBudget) {
       double v[tables::kQuantities];
       exact.values(travel, rack, v);
       for (int q = 0; q < tables::kQuantities; ++q)
-        worst_share = fmax(worst_share, fabs(to_double(e.value[q]) - v[q]) / (is_length(q) ? kLenTol : kAngleTol));
+        worst_share = fmax(
+            worst_share, fabs(to_double(e.value[q]) - v[q]) / (is_length(q) ? kLenTol : kAngleTol));
       ++used;
     }
   char buf[160];
-  snprintf(buf, sizeof buf, "damper sensor: %d points, travel within %.2e mm, %.1f%% of the budget", used,
-           worst_travel, 100.0 * worst_share);
+  snprintf(buf, sizeof buf, "damper sensor: %d points, travel within %.2e mm, %.1f%% of the budget",
+           used, worst_travel, 100.0 * worst_share);
   UT_PRINT(buf);
   CHECK(used > 700);
   CHECK(worst_travel < 1e-3);
@@ -841,19 +866,26 @@ TEST(Tables, DamperThatIsNotMonotonicIsRefusedWhereItTurns) {
     kingpin::Pose<double> up = kingpin::design_pose(k0), down = up;
     CHECK(kingpin::march(k0, up, {0.0, 0.0}, {0.5, 0.0}).status == kingpin::SolveStatus::ok);
     CHECK(kingpin::march(k0, down, {0.0, 0.0}, {-0.5, 0.0}).status == kingpin::SolveStatus::ok);
-    const kingpin::Vec3<double> path = kingpin::damper_arm_point(k0, up) - kingpin::damper_arm_point(k0, down);
+    const kingpin::Vec3<double> path =
+        kingpin::damper_arm_point(k0, up) - kingpin::damper_arm_point(k0, down);
     const kingpin::Vec3<double> across = kingpin::cross(path, kingpin::Vec3<double>{0.0, 0.0, 1.0});
-    g.points.at(kingpin::PointId::damper_chassis) = g.points.at(kingpin::PointId::damper_arm_point) + (300.0 / sqrt(kingpin::norm2(across))) * across;
+    g.points.at(kingpin::PointId::damper_chassis) =
+        g.points.at(kingpin::PointId::damper_arm_point) +
+        (300.0 / sqrt(kingpin::norm2(across))) * across;
   }
   const Linkage<double> kd = double_linkage(g);
   CHECK(damper_change(kd, -40.0, 0.0) > 0.0);  // longer at both ends: not monotonic
   CHECK(damper_change(kd, 40.0, 0.0) > 0.0);
   static tables::CornerTables t{};
   const tables::BuildResult r = tables::build_tables(fixed_linkage(g), damper_domain(), t);
-  LONGS_EQUAL(static_cast<int>(tables::BuildStatus::damper_not_monotonic), static_cast<int>(r.status));
-  const double rack = to_double(r.rack), travel = to_double(r.travel), step = to_double(t.travel_step);
+  LONGS_EQUAL(static_cast<int>(tables::BuildStatus::damper_not_monotonic),
+              static_cast<int>(r.status));
+  const double rack = to_double(r.rack), travel = to_double(r.travel),
+               step = to_double(t.travel_step);
   DOUBLES_EQUAL(-20.0, rack, 0.0);
-  auto rate = [&](double at) { return (damper_change(kd, at + 0.01, rack) - damper_change(kd, at - 0.01, rack)) / 0.02; };
+  auto rate = [&](double at) {
+    return (damper_change(kd, at + 0.01, rack) - damper_change(kd, at - 0.01, rack)) / 0.02;
+  };
   const double limit = -tables::kMinDamperRatePerMille / 1000.0;
   CHECK(rate(-60.0) < limit);  // falling at first
   CHECK(travel > -60.0 + step);
@@ -886,7 +918,7 @@ namespace {
 template <typename Length>
 void made_up_lengths(tables::CornerTables& t, double range, double rate, Length length) {
   t = {};
-  t.domain = {to_fixed(-range), to_fixed(range), to_fixed(-20.0), to_fixed(20.0), true,
+  t.domain = {to_fixed(-range),           to_fixed(range), to_fixed(-20.0), to_fixed(20.0), true,
               tables::TravelInput::damper};
   t.travel_step = to_fixed(2 * range / tables::kTravelIntervals);
   t.inv_travel_step = Fixed::from_int(1) / t.travel_step;
@@ -931,7 +963,8 @@ TEST(Tables, DamperLengthCoefficientBeyondTheQ16RangeIsOutOfRangeWhereItIs) {
 // travel, 500 mm (not the domain's corner, -10000).
 TEST(Tables, DamperTableBeyondTheQ16RangeAlongTheRackIsOutOfRangeWhereItIs) {
   static tables::CornerTables t{};
-  made_up_lengths(t, 10000.0, 1.0, [](int r, double travel) { return travel + (r % 2 == 1 ? -5000.0 : 5000.0); });
+  made_up_lengths(t, 10000.0, 1.0,
+                  [](int r, double travel) { return travel + (r % 2 == 1 ? -5000.0 : 5000.0); });
   kingpin::Target<Fixed> failed = {};
   LONGS_EQUAL(static_cast<int>(tables::BuildStatus::out_of_range),
               static_cast<int>(tables::solve_damper(t, failed)));
@@ -969,8 +1002,8 @@ namespace {
 void made_up_spike(tables::CornerTables& t, bool steered, int quantity, int i0, int j0,
                    double spike) {
   t = {};
-  t.domain = {to_fixed(-60.0), to_fixed(60.0), to_fixed(-20.0), to_fixed(20.0), steered,
-              tables::TravelInput::wheel_travel};
+  t.domain = {to_fixed(-60.0), to_fixed(60.0), to_fixed(-20.0),
+              to_fixed(20.0),  steered,        tables::TravelInput::wheel_travel};
   t.travel_step = to_fixed(120.0 / tables::kTravelIntervals);
   t.inv_travel_step = Fixed::from_int(1) / t.travel_step;
   t.rack_step = steered ? to_fixed(40.0 / tables::kRackIntervals) : Fixed::from_int(1);

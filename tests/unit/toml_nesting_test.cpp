@@ -20,7 +20,9 @@ std::string repeat(const std::string& s, int n, const std::string& sep) {
   return out;
 }
 
-std::optional<TomlNesting> scan(const std::string& text) { return find_deep_toml_nesting(text, 3, 2); }
+std::optional<TomlNesting> scan(const std::string& text) {
+  return find_deep_toml_nesting(text, 3, 2);
+}
 
 }  // namespace
 
@@ -59,7 +61,8 @@ TEST(TomlNesting, CountsHeadersAndQuotedParts) {
 TEST(TomlNesting, QuotesTheStartPrintableAndCut) {
   const auto u = scan(repeat("\"\xC3\xA9\t\"", 4, ".") + " = 1\n");
   CHECK(u.has_value());
-  STRCMP_EQUAL("\"\\xC3\\xA9\\x09\".\"\\xC3\\xA9\\x09\".\"\\xC3\\xA9\\x09\".\"\\xC3\\xA9\\x09\"...", u->start.c_str());
+  STRCMP_EQUAL("\"\\xC3\\xA9\\x09\".\"\\xC3\\xA9\\x09\".\"\\xC3\\xA9\\x09\".\"\\xC3\\xA9\\x09\"...",
+               u->start.c_str());
   const auto w = scan(repeat(std::string(100, 'w'), 4, ".") + " = 1\n");
   CHECK(w.has_value());
   STRCMP_EQUAL((std::string(40, 'w') + "...").c_str(), w->start.c_str());

@@ -81,8 +81,10 @@ TEST(VehicleAxle, AckermannOfAHandBuiltLinkage) {
   const double inner = 20.0 * kRad;
   const double outer = std::atan(1.0 / (1.0 / std::tan(inner) + 1200.0 / 1600.0));
   const double x0 = -50.0, z0 = -100.0, r0 = -30.0;
-  auto tro = [&](double d) { return Vec3<double>{x0 * std::cos(d) + z0 * std::sin(d), 150.0,
-                                                 -x0 * std::sin(d) + z0 * std::cos(d)}; };
+  auto tro = [&](double d) {
+    return Vec3<double>{x0 * std::cos(d) + z0 * std::sin(d), 150.0,
+                        -x0 * std::sin(d) + z0 * std::cos(d)};
+  };
   const Vec3<double> p0 = tro(0.0), pi = tro(inner), po = tro(-outer);
   // 2 (a - b) u + 2 (c - d) w = a^2 - b^2 + c^2 - d^2, for both turned positions.
   const double a1 = pi.x - r0, c1 = pi.z, a2 = po.x + r0, c2 = po.z, b = p0.x, d = p0.z;
@@ -112,7 +114,7 @@ TEST(VehicleAxle, AckermannOfAHandBuiltLinkage) {
   DOUBLES_EQUAL(20.0, *at(rows[0], "fl_steer_deg"), 1e-9);
   DOUBLES_EQUAL(outer / kRad, -*at(rows[0], "fr_steer_deg"), 1e-9);
   DOUBLES_EQUAL(100.0, *at(rows[0], "front_ackermann_pct"), 1e-6);
-  CHECK(!at(rows[1], "front_ackermann_pct").has_value());  // straight ahead: undefined
+  CHECK(!at(rows[1], "front_ackermann_pct").has_value());           // straight ahead: undefined
   DOUBLES_EQUAL(100.0, *at(rows[2], "front_ackermann_pct"), 1e-6);  // the mirror image
   // Halfway to that lock the linkage is near, not at, the ideal.
   VehicleRequest half;
@@ -144,10 +146,11 @@ TEST(VehicleAxle, AntiGeometryFromKnownSideViewCentres) {
     g.points.at(kingpin::PointId::lower_ball_joint) = {-20, 100, 0};
     return g;
   };
-  const Car car = car_of(corner(0.05), false, corner(-0.05),
-                         "cg_height = 400.0\ncg_from_front = 800.0\nfront_brake_share = 0.6\n"
-                         "front_drive_share = 0.3\nrear_brakes = \"inboard\"\nfront_drive = \"inboard\"\n"
-                         "rear_drive = \"outboard\"\n");
+  const Car car =
+      car_of(corner(0.05), false, corner(-0.05),
+             "cg_height = 400.0\ncg_from_front = 800.0\nfront_brake_share = 0.6\n"
+             "front_drive_share = 0.3\nrear_brakes = \"inboard\"\nfront_drive = \"inboard\"\n"
+             "rear_drive = \"outboard\"\n");
   VehicleRequest q;
   q.heave = kingpin::host::Range{0.0, 0.0};
   q.steps = 1;

@@ -30,7 +30,8 @@ TEST(VehicleCast, CastToDoubleSolvesTheSamePosesToTheBit) {
   const Car copy = car.cast<double>();
   CHECK(copy.path == car.path);
   CHECK(copy.axle(kingpin::host::Axle::rear).present);
-  const VehicleInputs poses[] = {{0.0, 0.0, 0.0, 0.0}, {15.0, 2.0, 0.0, 0.0}, {-10.0, -1.5, 1.0, 12.0}};
+  const VehicleInputs poses[] = {
+      {0.0, 0.0, 0.0, 0.0}, {15.0, 2.0, 0.0, 0.0}, {-10.0, -1.5, 1.0, 12.0}};
   for (const VehicleInputs& in : poses) {
     const VehicleRecord a = solved(car, in);
     const VehicleRecord b = solved(copy, in);

@@ -61,8 +61,11 @@ struct Output {
   Dual (*of_dual)(const VehicleRowTpl<Dual>&);
 };
 
-#define KP_OUTPUT(name, expr) \
-  {name, [](const VehicleRowTpl<double>& r) { return expr; }, [](const VehicleRowTpl<Dual>& r) { return expr; }}
+#define KP_OUTPUT(name, expr)                                  \
+  {                                                            \
+    name, [](const VehicleRowTpl<double>& r) { return expr; }, \
+        [](const VehicleRowTpl<Dual>& r) { return expr; }      \
+  }
 
 constexpr size_t kFl = static_cast<size_t>(CornerId::fl);
 constexpr size_t kFr = static_cast<size_t>(CornerId::fr);
@@ -101,12 +104,14 @@ TEST_GROUP(VehicleDual){};
 
 TEST(VehicleDual, DerivativesAreTheDoubleSolvesCentralDifferences) {
   const CarTpl<double> car = vehicle_cars::fs_car();
-  const VehicleRowTpl<Dual> dual = solved(with_ubj_raised(car.cast<Dual>(), Dual(0.0, 1.0)), kHeaveAndRoll);
+  const VehicleRowTpl<Dual> dual =
+      solved(with_ubj_raised(car.cast<Dual>(), Dual(0.0, 1.0)), kHeaveAndRoll);
   const VehicleRowTpl<double> plus = solved(with_ubj_raised(car, kStep), kHeaveAndRoll);
   const VehicleRowTpl<double> minus = solved(with_ubj_raised(car, -kStep), kHeaveAndRoll);
   for (const Output& o : kOutputs) {
     const double difference = (o.of_double(plus) - o.of_double(minus)) / (2 * kStep);
-    DOUBLES_EQUAL_TEXT(difference, o.of_dual(dual).d, kRelative * std::fabs(difference) + kRounding, o.name);
+    DOUBLES_EQUAL_TEXT(difference, o.of_dual(dual).d, kRelative * std::fabs(difference) + kRounding,
+                       o.name);
     CHECK_TEXT(std::fabs(difference) > 1e-3, o.name);  // the seed reaches it: not a trivial 0 = 0
   }
   // The rear does not see the front's ball joints.
@@ -118,10 +123,13 @@ TEST(VehicleDual, DerivativesAreTheDoubleSolvesCentralDifferences) {
 // the double solve's iterates, and its values are the double's to the bit.
 TEST(VehicleDual, ValuesAreTheDoubleSolvesToTheBit) {
   const CarTpl<double> car = vehicle_cars::fs_car();
-  const VehicleRowTpl<Dual> dual = solved(with_ubj_raised(car.cast<Dual>(), Dual(0.0, 1.0)), kHeaveAndRoll);
+  const VehicleRowTpl<Dual> dual =
+      solved(with_ubj_raised(car.cast<Dual>(), Dual(0.0, 1.0)), kHeaveAndRoll);
   const VehicleRowTpl<double> value = solved(car, kHeaveAndRoll);
-  for (const Output& o : kOutputs) CHECK_TEXT(same_bits(o.of_double(value), o.of_dual(dual).v), o.name);
-  for (size_t k = 0; k < 4; ++k) LONGS_EQUAL(value.corner[k]->iterations, dual.corner[k]->iterations);
+  for (const Output& o : kOutputs)
+    CHECK_TEXT(same_bits(o.of_double(value), o.of_dual(dual).v), o.name);
+  for (size_t k = 0; k < 4; ++k)
+    LONGS_EQUAL(value.corner[k]->iterations, dual.corner[k]->iterations);
 }
 
 // Beyond reach a dual car says what the double one says: a mean travel no
@@ -131,7 +139,8 @@ TEST(VehicleDual, UnreachablePosesSayWhatTheDoubleSolveSays) {
   const CarTpl<double> car = vehicle_cars::fs_car();
   const CarTpl<Dual> dual = with_ubj_raised(car.cast<Dual>(), Dual(0.0, 1.0));
   const VehicleInputs poses[] = {{400.0, 0.0, 0.0, 0.0}, {0.0, 40.0, 0.0, 0.0}};
-  const char* const says[] = {"the front left wheel's", "contact patches do not come onto one ground plane"};
+  const char* const says[] = {"the front left wheel's",
+                              "contact patches do not come onto one ground plane"};
   for (int i = 0; i < 2; ++i) {
     const std::string m = unreachable_text(car, poses[i]);
     STRCMP_CONTAINS(says[i], m.c_str());

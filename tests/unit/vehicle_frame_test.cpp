@@ -18,8 +18,8 @@ namespace {
 std::vector<VehicleRecord> rows_in(const vehicle_text::Frame& frame) {
   const vehicle_text::Axle front = vehicle_cars::fs_front_axle();
   const vehicle_text::Axle rear = vehicle_cars::rear_like_axle();
-  const kingpin::host::Car car =
-      vehicle_cars::parse(vehicle_text::vehicle_toml(front, &rear, vehicle_cars::kVehicleData, frame));
+  const kingpin::host::Car car = vehicle_cars::parse(
+      vehicle_text::vehicle_toml(front, &rear, vehicle_cars::kVehicleData, frame));
   VehicleRequest q;
   q.heave = kingpin::host::Range{-10.0, 10.0};
   q.roll = kingpin::host::Range{-2.0, 2.0};
@@ -88,8 +88,8 @@ TEST(VehicleFrame, GroundAnywhereOnTheUpAxis) {
 
 TEST(VehicleFrame, NotASignedPermutation) {
   const vehicle_text::Axle front = vehicle_cars::fs_front_axle();
-  const std::string iso = vehicle_text::vehicle_toml(front, nullptr, std::string(vehicle_cars::kVehicleData) +
-                                                                        "wheelbase = 1550.0\n");
+  const std::string iso = vehicle_text::vehicle_toml(
+      front, nullptr, std::string(vehicle_cars::kVehicleData) + "wheelbase = 1550.0\n");
   CHECK(error_of(iso).empty());
   std::string same = iso;
   same.replace(same.find("left = \"+y\""), 11, "left = \"+x\"");

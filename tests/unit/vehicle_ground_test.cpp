@@ -44,8 +44,8 @@ void check_against_oracle(const Car& car, const VehicleInputs& in) {
     // The documented mean travel: heave + (x_axle - x_cg) tan(pitch).
     const double mean = in.heave_mm + (axle.x - car.cg_x()) * std::tan(in.pitch_deg * M_PI / 180.0);
     const double rack = a == Axle::front ? in.rack_mm : 0.0;
-    const axle_oracle::Axle o =
-        axle_oracle::solve(wheel_of(axle.side[0]), wheel_of(axle.side[1]), n, mean, rack, 0.0 - rack);
+    const axle_oracle::Axle o = axle_oracle::solve(wheel_of(axle.side[0]), wheel_of(axle.side[1]),
+                                                   n, mean, rack, 0.0 - rack);
     CHECK(o.solved);
     for (int s = 0; s < 2; ++s) {
       const std::string p = prefixes[static_cast<int>(a)][s];

@@ -12,9 +12,9 @@
 
 using kingpin::host::Car;
 using kingpin::host::CornerId;
+using kingpin::host::vehicle_columns;
 using kingpin::host::VehicleRecord;
 using kingpin::host::VehicleRequest;
-using kingpin::host::vehicle_columns;
 using vehicle_cars::at;
 
 namespace {
@@ -78,7 +78,8 @@ TEST(VehicleMirror, ExplicitlyMirroredRightGivesTheSameBits) {
   const std::vector<VehicleRecord> b = vehicle_cars::run(explicit_right, q);
   CHECK(a.size() == b.size());
   for (size_t i = 0; i < a.size(); ++i)
-    for (size_t c = 0; c < a[i].values().size(); ++c) CHECK(bits_equal(a[i].values()[c], b[i].values()[c]));
+    for (size_t c = 0; c < a[i].values().size(); ++c)
+      CHECK(bits_equal(a[i].values()[c], b[i].values()[c]));
 }
 
 // Roll one way and the other: each left wheel's row is the right wheel's of
@@ -93,7 +94,8 @@ TEST(VehicleMirror, RollTheOtherWaySwapsTheSides) {
       for (const std::string& name : vehicle_columns()) {
         if (name.rfind(l, 0) != 0) continue;
         const std::string other = r + name.substr(3);
-        CHECK_TEXT(bits_equal(at(pos[i], name), at(neg[i], other)), (name + " row " + std::to_string(i)).c_str());
+        CHECK_TEXT(bits_equal(at(pos[i], name), at(neg[i], other)),
+                   (name + " row " + std::to_string(i)).c_str());
         CHECK(bits_equal(at(pos[i], other), at(neg[i], name)));
       }
     for (const char* axle : {"front_", "rear_"}) {

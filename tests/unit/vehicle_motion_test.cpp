@@ -9,9 +9,9 @@
 
 #include "model/corner_record.hpp"
 #include "model/geometry_file.hpp"
+#include "support/vehicle_cars.hpp"
 #include "sweep/sweep.hpp"
 #include "sweep/sweep_record.hpp"
-#include "support/vehicle_cars.hpp"
 #include "vehicle/axle_solve.hpp"
 #include "vehicle/ground_frame.hpp"
 #include "vehicle/vehicle_pose.hpp"
@@ -50,7 +50,8 @@ void check_corner_equals_sweep(const VehicleRecord& v, const char* prefix,
 std::vector<kingpin::host::SweepRecord> sweep_records(const kingpin::Linkage<double>& k,
                                                       const kingpin::host::SweepRequest& s) {
   std::vector<kingpin::host::SweepRecord> out;
-  for (const auto& row : kingpin::host::sweep_exact(k, s)) out.push_back(kingpin::host::record_of(row));
+  for (const auto& row : kingpin::host::sweep_exact(k, s))
+    out.push_back(kingpin::host::record_of(row));
   return out;
 }
 
@@ -73,7 +74,8 @@ TEST(VehicleMotion, HeaveOfASymmetricAxleIsTheCornersParallelTravel) {
     const std::vector<kingpin::host::SweepRecord> sweep =
         sweep_records(car.corner(static_cast<CornerId>(k)).linkage, s);
     for (size_t i = 0; i < rows.size(); ++i) {
-      DOUBLES_EQUAL(-30.0 + 10.0 * static_cast<double>(i), *at(rows[i], std::string(kPrefixes[k]) + "travel_mm"), 0.0);
+      DOUBLES_EQUAL(-30.0 + 10.0 * static_cast<double>(i),
+                    *at(rows[i], std::string(kPrefixes[k]) + "travel_mm"), 0.0);
       check_corner_equals_sweep(rows[i], kPrefixes[k], sweep[i], 0.0);
     }
   }
@@ -82,7 +84,8 @@ TEST(VehicleMotion, HeaveOfASymmetricAxleIsTheCornersParallelTravel) {
   // patches, 4e-7 mm off the typed 1200).
   const std::vector<kingpin::host::SweepRecord> fs_front =
       sweep_records(kingpin::host::load_linkage(KINGPIN_SOURCE_DIR "/examples/fs_front.toml"), s);
-  for (size_t i = 0; i < rows.size(); ++i) check_corner_equals_sweep(rows[i], "fl_", fs_front[i], 1e-6);
+  for (size_t i = 0; i < rows.size(); ++i)
+    check_corner_equals_sweep(rows[i], "fl_", fs_front[i], 1e-6);
 }
 
 TEST(VehicleMotion, ZeroRollAndPitchIsTheDesign) {
@@ -95,7 +98,11 @@ TEST(VehicleMotion, ZeroRollAndPitchIsTheDesign) {
   for (int k = 0; k < 4; ++k) {
     const kingpin::Linkage<double>& l = car.corner(static_cast<CornerId>(k)).linkage;
     const kingpin::host::SweepRecord design = kingpin::host::corner_record(
-        {0, {0.0, 0.0}, kingpin::characteristics(l, kingpin::design_pose(l), {0.0, 0.0}), 0, std::nullopt});
+        {0,
+         {0.0, 0.0},
+         kingpin::characteristics(l, kingpin::design_pose(l), {0.0, 0.0}),
+         0,
+         std::nullopt});
     for (const VehicleRecord& r : rows) check_corner_equals_sweep(r, kPrefixes[k], design, 0.0);
   }
   // A symmetric axle's roll centre lies on the centre plane, where the
@@ -135,14 +142,17 @@ TEST(VehicleMotion, EveryPoseMeetsItsAxleConditions) {
     double height[2];
     for (int side = 0; side < 2; ++side) {
       const kingpin::host::CornerModel& c = m.side[static_cast<size_t>(side)];
-      const kingpin::Vec3<double> wc = c.to_body(kingpin::wheel_centre_of(c.linkage, s.side[side].pose));
-      const kingpin::Vec3<double> spin = c.to_body_direction(kingpin::spin_axis_of(c.linkage, s.side[side].pose));
+      const kingpin::Vec3<double> wc =
+          c.to_body(kingpin::wheel_centre_of(c.linkage, s.side[side].pose));
+      const kingpin::Vec3<double> spin =
+          c.to_body_direction(kingpin::spin_axis_of(c.linkage, s.side[side].pose));
       // The disc's lowest point along n: WC + R (n.s s - n) / |n.s s - n|.
       const double ns = kingpin::dot(g.normal, spin);
       const kingpin::Vec3<double> down = {ns * spin.x - g.normal.x, ns * spin.y - g.normal.y,
                                           ns * spin.z - g.normal.z};
       const double scale = c.linkage.geometry.wheel_radius / std::sqrt(kingpin::norm2(down));
-      const kingpin::Vec3<double> body = {wc.x + scale * down.x, wc.y + scale * down.y, wc.z + scale * down.z};
+      const kingpin::Vec3<double> body = {wc.x + scale * down.x, wc.y + scale * down.y,
+                                          wc.z + scale * down.z};
       height[side] = kingpin::dot(g.normal, {body.x, body.y, body.z - c.ground_offset});
     }
     DOUBLES_EQUAL(height[0], height[1], kingpin::host::kAxleToleranceMm);
@@ -173,8 +183,10 @@ TEST(VehicleMotion, CamberToTheGroundInRoll) {
       const double side = p[1] == 'l' ? 1.0 : -1.0;
       const double c = *at(r, std::string(p) + "camber_deg") * M_PI / 180.0;
       const double t = *at(r, std::string(p) + "toe_deg") * M_PI / 180.0;
-      const double along = side * std::cos(c) * std::cos(t) * std::sin(roll) - std::sin(c) * std::cos(roll);
-      DOUBLES_EQUAL(-std::asin(along) * 180.0 / M_PI, *at(r, std::string(p) + "camber_ground_deg"), 1e-9);
+      const double along =
+          side * std::cos(c) * std::cos(t) * std::sin(roll) - std::sin(c) * std::cos(roll);
+      DOUBLES_EQUAL(-std::asin(along) * 180.0 / M_PI, *at(r, std::string(p) + "camber_ground_deg"),
+                    1e-9);
       DOUBLES_EQUAL(*at(r, std::string(p) + "camber_deg") - side * roll * 180.0 / M_PI,
                     *at(r, std::string(p) + "camber_ground_deg"), 1e-4);
     }

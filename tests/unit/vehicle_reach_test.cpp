@@ -80,8 +80,10 @@ TEST(VehicleReach, BeyondReachNamesThePoseAndTheRange) {
   q.roll = kingpin::host::Range{40.0, 40.0};
   q.steps = 1;
   const std::string m = unreachable_text(car, q);
-  STRCMP_CONTAINS("heave 0.00 mm, roll 40.00 deg, pitch 0.00 deg, rack 0.00 mm cannot be reached: the front "
-                  "contact patches do not come onto one ground plane within the wheels' reach", m.c_str());
+  STRCMP_CONTAINS(
+      "heave 0.00 mm, roll 40.00 deg, pitch 0.00 deg, rack 0.00 mm cannot be reached: the front "
+      "contact patches do not come onto one ground plane within the wheels' reach",
+      m.c_str());
   STRCMP_CONTAINS("front left travel -316.74 to 304.01 mm", m.c_str());
   STRCMP_CONTAINS("front right travel -316.74 to 304.01 mm", m.c_str());
 }

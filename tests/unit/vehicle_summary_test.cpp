@@ -27,12 +27,12 @@ TEST(VehicleSummary, GradientsAreTheSlopeAtDesign) {
   STRCMP_EQUAL("per mm heave", p.slopes[0].per.c_str());
   STRCMP_EQUAL("per deg roll", p.slopes[1].per.c_str());
   STRCMP_EQUAL("per deg steering", p.slopes[2].per.c_str());
-  std::optional<Range> VehicleRequest::*const inputs[] = {&VehicleRequest::heave, &VehicleRequest::roll,
-                                            &VehicleRequest::steer};
-  const char* const columns[] = {"fl_camber_deg",       "fr_camber_ground_deg", "fl_toe_deg",
-                                 "rr_toe_deg",          "fl_steer_deg",         "front_rc_height_mm",
-                                 "front_rc_lateral_mm", "rear_rc_lateral_mm",   "front_track_mm",
-                                 "front_anti_dive_pct", "rl_motion_ratio"};
+  std::optional<Range> VehicleRequest::*const inputs[] = {
+      &VehicleRequest::heave, &VehicleRequest::roll, &VehicleRequest::steer};
+  const char* const columns[] = {
+      "fl_camber_deg",  "fr_camber_ground_deg", "fl_toe_deg",          "rr_toe_deg",
+      "fl_steer_deg",   "front_rc_height_mm",   "front_rc_lateral_mm", "rear_rc_lateral_mm",
+      "front_track_mm", "front_anti_dive_pct",  "rl_motion_ratio"};
   for (int i = 0; i < 3; ++i) {
     VehicleRequest fd;
     fd.*inputs[i] = kingpin::host::Range{-0.05, 0.05};
@@ -40,7 +40,8 @@ TEST(VehicleSummary, GradientsAreTheSlopeAtDesign) {
     const std::vector<VehicleRecord> three = vehicle_cars::run(car, fd);
     for (const char* c : columns) {
       const double slope = (*at(three[2], c) - *at(three[0], c)) / 0.1;
-      DOUBLES_EQUAL_TEXT(slope, *at(p.slopes[static_cast<size_t>(i)].slope, c), 1e-6 + 1e-4 * std::fabs(slope),
+      DOUBLES_EQUAL_TEXT(slope, *at(p.slopes[static_cast<size_t>(i)].slope, c),
+                         1e-6 + 1e-4 * std::fabs(slope),
                          (std::string(c) + " " + p.slopes[static_cast<size_t>(i)].per).c_str());
       DOUBLES_EQUAL(*at(three[1], c), *at(p.value, c), 1e-9 * (1.0 + std::fabs(*at(three[1], c))));
     }

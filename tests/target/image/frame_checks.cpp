@@ -49,8 +49,7 @@ void FrameChecks::check_e2e(uint32_t ms, const CanFrame& f) {
 }
 
 // Alignment then SteeringAxis of `corner`, with the expected flags.
-void FrameChecks::check_pair(uint32_t ms, int corner, const CanFrame* sent, int n,
-                             const Flags& e) {
+void FrameChecks::check_pair(uint32_t ms, int corner, const CanFrame* sent, int n, const Flags& e) {
   if (n != 2) return fail(ms, "an answer is not exactly two frames");
   const CanFrame& a = sent[0];
   const CanFrame& s = sent[1];
@@ -63,7 +62,8 @@ void FrameChecks::check_pair(uint32_t ms, int corner, const CanFrame* sent, int 
   if (bit(a, 54) != e.clamped) fail(ms, "Clamped is wrong");
   if (bit(a, 55) != e.rack_stale) fail(ms, "RackStale is wrong");
   if (ms >= kDesignFromMs && e.valid) {
-    if (abs32(int16_at(a, 0) - kDesignCamberRaw) > 1) fail(ms, "camber at design is not -1.000 deg");
+    if (abs32(int16_at(a, 0) - kDesignCamberRaw) > 1)
+      fail(ms, "camber at design is not -1.000 deg");
     if (abs32(int16_at(a, 2) - kDesignToeRaw) > 1) fail(ms, "toe at design is not 0.000 deg");
     ++design_checked_;
   }
@@ -112,7 +112,8 @@ void FrameChecks::after_tick(uint32_t ms, const CanFrame* sent, int n) {
   int expected = 0;
   for (int c = 0; c < 4; ++c) expected += silent_due(c, ms) ? 2 : 0;
   const bool status_due = ms % kingpin::can::kModuleStatusCycleMs == 0;
-  if (n != expected + (status_due ? 1 : 0)) return fail(ms, "a tick sent the wrong number of frames");
+  if (n != expected + (status_due ? 1 : 0))
+    return fail(ms, "a tick sent the wrong number of frames");
   int at = 0;
   for (int c = 0; c < 4; ++c) {
     if (!silent_due(c, ms)) continue;

@@ -38,7 +38,7 @@ class FrameChecks {
   int32_t last_rack_raw_ = 0;
   bool silent_due(int corner, uint32_t ms) const;
 
-  bool heard_[4] = {};            // a ride-height frame accepted since start
+  bool heard_[4] = {};              // a ride-height frame accepted since start
   uint32_t last_heard_ms_[4] = {};  // the last one
   bool counter_seen_[0x800] = {};
   uint8_t next_counter_[0x800] = {};

@@ -88,13 +88,13 @@ bool write_tables() {
   if (f < 0) return false;
   bool ok = true;
   for (const CornerTables& t : g_tables) {
-    const int64_t header[9] = {t.domain.travel_min.raw(), t.domain.travel_max.raw(),
-                               t.domain.rack_min.raw(),   t.domain.rack_max.raw(),
-                               t.domain.steered ? 1 : 0,  t.travel_step.raw(),
-                               t.rack_step.raw(),         t.inv_travel_step.raw(),
-                               t.inv_rack_step.raw()};
+    const int64_t header[9] = {
+        t.domain.travel_min.raw(), t.domain.travel_max.raw(), t.domain.rack_min.raw(),
+        t.domain.rack_max.raw(),   t.domain.steered ? 1 : 0,  t.travel_step.raw(),
+        t.rack_step.raw(),         t.inv_travel_step.raw(),   t.inv_rack_step.raw()};
     ok = ok && file_write(f, reinterpret_cast<const uint8_t*>(header), sizeof(header));
-    ok = ok && file_write(f, reinterpret_cast<const uint8_t*>(t.coefficients), sizeof(t.coefficients));
+    ok = ok &&
+         file_write(f, reinterpret_cast<const uint8_t*>(t.coefficients), sizeof(t.coefficients));
   }
   return file_close(f) && ok;
 }
@@ -147,7 +147,8 @@ bool counters_match() {
   ok = expect("rejected_dlc", c.rejected_dlc, kTotals.rejected_dlc) && ok;
   ok = expect("rejected_crc", c.rejected_crc, kTotals.rejected_crc) && ok;
   ok = expect("rejected_counter", c.rejected_counter, kTotals.rejected_counter) && ok;
-  ok = expect("rejected_not_available", c.rejected_not_available, kTotals.rejected_not_available) && ok;
+  ok = expect("rejected_not_available", c.rejected_not_available, kTotals.rejected_not_available) &&
+       ok;
   ok = expect("ignored", c.ignored, kTotals.ignored) && ok;
   ok = expect("lost", c.lost, kTotals.lost) && ok;
   ok = expect("timeouts", c.timeouts, kTotals.timeouts) && ok;
@@ -172,16 +173,17 @@ int run() {
     if (ms % kTickMs == 0) {
       g_module.tick();
       const int n = drain(sent);
-      if (n < 0) ok = false;
-      else g_checks.after_tick(ms, sent, n);
+      if (n < 0)
+        ok = false;
+      else
+        g_checks.after_tick(ms, sent, n);
     }
   }
   ok = counters_match() && ok;
   ok = g_checks.failures() == 0 && ok;
   Line(note) << "frames rx " << g_rx << " tx " << g_tx << ", design values checked on "
              << g_checks.design_frames_checked() << ", silent reports "
-             << g_checks.silent_frames_checked() << ": self-checks "
-             << (ok ? "passed" : "FAILED");
+             << g_checks.silent_frames_checked() << ": self-checks " << (ok ? "passed" : "FAILED");
   return ok ? 0 : 1;
 }
 

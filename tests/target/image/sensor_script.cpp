@@ -33,7 +33,9 @@ int32_t travel_of(int corner, uint32_t ms) {
   return triangle(ms + 97u * static_cast<uint32_t>(corner), kTravelPeriodMs[corner], kTravelSweep);
 }
 
-int32_t rack_of(uint32_t ms) { return ms >= kDesignFromMs ? 0 : triangle(ms, kRackPeriodMs, kRackSweep); }
+int32_t rack_of(uint32_t ms) {
+  return ms >= kDesignFromMs ? 0 : triangle(ms, kRackPeriodMs, kRackSweep);
+}
 
 // Alive counter of a ride-height frame: one per cycle, except that FR's
 // skips two from 0.8 s (two frames lost).
@@ -43,8 +45,8 @@ uint8_t ride_height_counter(int corner, uint32_t ms) {
 }
 
 CanFrame ride_height(int corner, uint32_t ms, uint8_t status = kingpin::can::kStatusOk) {
-  return encode_sensor(kRideHeightId + static_cast<uint32_t>(corner), travel_of(corner, ms),
-                       status, ride_height_counter(corner, ms));
+  return encode_sensor(kRideHeightId + static_cast<uint32_t>(corner), travel_of(corner, ms), status,
+                       ride_height_counter(corner, ms));
 }
 
 struct Output {
@@ -57,7 +59,8 @@ void periodic(uint32_t ms, Output& o) {
   const uint32_t slot = ms % 10;
   if (slot == 0 && !(ms >= kRackSilentFromMs && ms < kRackBackAtMs)) {
     const int32_t r = rack_of(ms);
-    o.add(encode_sensor(kRackPositionId, r, kingpin::can::kStatusOk, counter_of(ms / 10)), Fate::rack, r);
+    o.add(encode_sensor(kRackPositionId, r, kingpin::can::kStatusOk, counter_of(ms / 10)),
+          Fate::rack, r);
   }
   for (int c = 0; c < 4; ++c) {
     if (slot != kRideHeightSlot[c]) continue;
