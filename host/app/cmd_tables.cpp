@@ -148,7 +148,9 @@ void run(const TablesOptions& o) {
         "%.2e mm\n",
         r.dense.damper_samples, r.dense.damper_travel_error);
   if (!r.within_budget()) {
-    std::fflush(stdout);
+    // The report first, then the error: a failed flush changes nothing, the
+    // error follows either way.
+    (void)std::fflush(stdout);
     throw BudgetError(source + ": tables: the real-time tables miss the accuracy budget: " +
                       r.worst_text() + "; narrow [tables] travel or rack");
   }

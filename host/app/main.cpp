@@ -1,5 +1,6 @@
 // The kingpin command line: one subcommand per job.
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <iostream>
 
 #include "app/commands.hpp"
@@ -12,7 +13,11 @@
 #error "KINGPIN_VERSION comes from CMake"
 #endif
 
-int main(int argc, char** argv) {
+namespace {
+
+// The exit status: 0 done, 1 output or other failure, 2 bad input, 3 a
+// pose the linkage cannot reach, 4 tables over their accuracy budget.
+int run(int argc, char** argv) {
   CLI::App app("kingpin: exact double A-arm suspension kinematics", "kingpin");
   app.set_version_flag("--version", "kingpin " KINGPIN_VERSION);
   kingpin::host::add_commands(app, kingpin::host::CommandMode::run);
@@ -48,4 +53,17 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // What run() cannot report (setting up the options themselves failing,
+  // or a report failing to print) still ends with a message and status 1.
+  try {
+    return run(argc, argv);
+  } catch (...) {
+    (void)std::fputs("kingpin: internal error\n", stderr);  // nothing left to tell a failure to
+    return 1;
+  }
 }

@@ -46,8 +46,8 @@ struct LogFrame {
   bool extended = false;
   can::CanFrame frame = {};  // the ID (an error frame's: its CAN_ERR_* class, 0 when the log gives
                              // none); for classic data and remote frames dlc, data (beyond dlc 0)
-  uint8_t fd_length = 0;  // CAN FD: payload bytes, 0..64
-  uint8_t fd_flags = 0;   // CAN FD: 1 bit-rate switch, 2 error-state indicator
+  uint8_t fd_length = 0;     // CAN FD: payload bytes, 0..64
+  uint8_t fd_flags = 0;      // CAN FD: 1 bit-rate switch, 2 error-state indicator
   std::array<uint8_t, 64> fd_data = {};
   const uint8_t* data() const { return kind == FrameKind::fd ? fd_data.data() : frame.data; }
   int length() const { return kind == FrameKind::fd ? fd_length : frame.dlc; }

@@ -6,7 +6,7 @@
 
 namespace kingpin::host {
 
-std::string printf_string(const char* format, ...) {
+std::string printf_string(const char* format, ...) {  // NOLINT(cert-dcl50-cpp): see the header
   std::va_list args;
   va_start(args, format);
   std::va_list again;
